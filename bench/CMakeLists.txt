@@ -1,0 +1,5 @@
+file(GLOB bench_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS */CMakeLists.txt)
+foreach(l ${bench_lists})
+  get_filename_component(d ${l} DIRECTORY)
+  add_subdirectory(${d})
+endforeach()

@@ -1,0 +1,21 @@
+/* FMI 2.0 platform types, written from the FMI 2.0.x standard, section 2.1.2. */
+#ifndef FMI2_TYPES_PLATFORM_H
+#define FMI2_TYPES_PLATFORM_H
+
+#define fmi2TypesPlatform "default"
+
+typedef void* fmi2Component;            /* pointer to the FMU instance */
+typedef void* fmi2ComponentEnvironment; /* pointer to the importer's environment */
+typedef void* fmi2FMUstate;             /* pointer to an internal FMU state */
+typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Integer;
+typedef int fmi2Boolean;
+typedef char fmi2Char;
+typedef const fmi2Char* fmi2String;
+typedef char fmi2Byte;
+
+#define fmi2True 1
+#define fmi2False 0
+
+#endif

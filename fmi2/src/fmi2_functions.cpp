@@ -1,0 +1,838 @@
+// The FMI 2.0 Co-Simulation API, implemented once for every FlexFlight FMU.
+//
+// Owns the FMI state machine (FMI 2.0.x section 4.2.4), value-reference lookup, causality and
+// variability checks, NaN/Inf rejection, logging through the importer's callback, and FMU-state
+// snapshots. The model (flexflight::fmi2::Model) holds the physics adapter and nothing of this.
+// All state lives in the Instance behind fmi2Component: no global mutable state.
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "fmi2/fmi2Functions.h"
+#include "fmi2/slave.hpp"
+
+namespace ff = flexflight::fmi2;
+
+namespace {
+
+enum class State : unsigned {
+  instantiated = 1u << 0,
+  initializationMode = 1u << 1,
+  stepComplete = 1u << 2,
+  stepInProgress = 1u << 3,
+  stepFailed = 1u << 4,
+  stepCanceled = 1u << 5,
+  terminated = 1u << 6,
+  error = 1u << 7,
+  fatal = 1u << 8,
+};
+
+constexpr unsigned mask(std::initializer_list<State> states) {
+  unsigned m = 0;
+  for (State s : states) m |= static_cast<unsigned>(s);
+  return m;
+}
+
+// Where each call is allowed (FMI 2.0 CS state machine, table in section 4.2.4).
+constexpr unsigned kAfterInstantiation =
+    mask({State::instantiated, State::initializationMode, State::stepComplete, State::stepFailed,
+          State::stepCanceled, State::terminated, State::error});
+constexpr unsigned kGettable = mask({State::initializationMode, State::stepComplete, State::stepFailed,
+                                     State::stepCanceled, State::terminated, State::error});
+constexpr unsigned kSettable = mask({State::instantiated, State::initializationMode, State::stepComplete});
+constexpr unsigned kStatusQuery =
+    mask({State::stepComplete, State::stepInProgress, State::stepFailed, State::terminated});
+
+const char* stateName(State s) {
+  switch (s) {
+    case State::instantiated: return "instantiated";
+    case State::initializationMode: return "initializationMode";
+    case State::stepComplete: return "stepComplete";
+    case State::stepInProgress: return "stepInProgress";
+    case State::stepFailed: return "stepFailed";
+    case State::stepCanceled: return "stepCanceled";
+    case State::terminated: return "terminated";
+    case State::error: return "error";
+    case State::fatal: return "fatal";
+  }
+  return "?";
+}
+
+const char* causalityName(ff::Causality c) {
+  switch (c) {
+    case ff::Causality::parameter: return "parameter";
+    case ff::Causality::calculatedParameter: return "calculatedParameter";
+    case ff::Causality::input: return "input";
+    case ff::Causality::output: return "output";
+    case ff::Causality::local: return "local";
+    case ff::Causality::independent: return "independent";
+  }
+  return "?";
+}
+
+// A complete snapshot: framework state, every bound variable, the model's internal state.
+struct Snapshot {
+  State state;
+  double time;
+  bool dirty;
+  bool terminateRequested;
+  std::vector<std::uint8_t> variables;  // bound values, in table order
+  std::vector<double> inputDerivatives;
+  double inputDerivativeTime;
+  std::vector<std::uint8_t> model;
+};
+
+struct Instance {
+  std::string name;
+  fmi2CallbackLogger logger = nullptr;
+  fmi2ComponentEnvironment env = nullptr;
+  bool loggingOn = false;
+  std::vector<bool> categoryOn;  // parallel to modelInfo().logCategories
+  std::string resourceDir;
+  State state = State::instantiated;
+  std::unique_ptr<ff::Model> model;
+  double tStart = 0.0;
+  double time = 0.0;
+  bool stopTimeDefined = false;
+  double tStop = 0.0;
+  bool dirty = true;  // inputs/parameters changed since outputs were last computed
+  fmi2Status lastStepStatus = fmi2OK;
+
+  void log(fmi2Status status, const char* category, const std::string& msg) const {
+    if (!logger) return;
+    const bool always = status == fmi2Error || status == fmi2Fatal || status == fmi2Warning;
+    if (!always) {
+      if (!loggingOn) return;
+      const ff::ModelInfo& info = ff::modelInfo();
+      bool on = false;
+      for (std::size_t i = 0; i < info.nLogCategories; ++i)
+        if (std::strcmp(info.logCategories[i], category) == 0) on = categoryOn[i];
+      if (!on) return;
+    }
+    // The message is a printf format for the importer: escape '%' so it prints verbatim.
+    std::string escaped;
+    for (char ch : msg) {
+      escaped += ch;
+      if (ch == '%') escaped += '%';
+    }
+    logger(env, name.c_str(), status, category, escaped.c_str());
+  }
+  void error(const std::string& msg) const { log(fmi2Error, "logStatusError", msg); }
+};
+
+Instance* asInstance(fmi2Component c) { return static_cast<Instance*>(c); }
+
+// Checks that `call` is allowed now; logs and returns false otherwise.
+bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
+  if (!inst) return false;
+  if (static_cast<unsigned>(inst->state) & allowedMask) return true;
+  inst->error(std::string(call) + ": not allowed in state '" + stateName(inst->state) + "'");
+  return false;
+}
+
+const ff::VariableInfo* lookup(fmi2ValueReference vr, ff::Type type) {
+  const ff::ModelInfo& info = ff::modelInfo();
+  for (std::size_t i = 0; i < info.nVariables; ++i)
+    if (info.variables[i].vr == vr && info.variables[i].type == type) return &info.variables[i];
+  return nullptr;
+}
+
+const char* typeName(ff::Type t) {
+  switch (t) {
+    case ff::Type::Real: return "Real";
+    case ff::Type::Integer: return "Integer";
+    case ff::Type::Boolean: return "Boolean";
+    case ff::Type::String: return "String";
+  }
+  return "?";
+}
+
+// Runs f, mapping exceptions to FMI statuses; a failure inside the model moves to `onError`.
+template <class F>
+fmi2Status guarded(Instance* inst, const char* call, F&& f, State onError = State::error) {
+  try {
+    return f();
+  } catch (const ff::Discard& e) {
+    inst->log(fmi2Discard, "logStatusDiscard", std::string(call) + ": " + e.what());
+    return fmi2Discard;
+  } catch (const ff::Error& e) {
+    inst->error(std::string(call) + ": " + e.what());
+    inst->state = onError;
+    return fmi2Error;
+  } catch (const std::bad_alloc&) {
+    inst->log(fmi2Fatal, "logStatusFatal", std::string(call) + ": out of memory");
+    inst->state = State::fatal;
+    return fmi2Fatal;
+  } catch (const std::exception& e) {
+    inst->error(std::string(call) + ": " + e.what());
+    inst->state = onError;
+    return fmi2Error;
+  } catch (...) {
+    inst->error(std::string(call) + ": unknown exception");
+    inst->state = onError;
+    return fmi2Error;
+  }
+}
+
+// Decodes file:// URIs (RFC 8089 forms file:///p, file:/p, file://localhost/p, %-escapes).
+std::string uriToPath(const char* uri) {
+  if (!uri) return {};
+  std::string s(uri);
+  if (s.rfind("file://localhost/", 0) == 0)
+    s = s.substr(16);
+  else if (s.rfind("file:///", 0) == 0)
+    s = s.substr(7);
+  else if (s.rfind("file:/", 0) == 0)
+    s = s.substr(5);
+  else
+    return {};
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '%' && i + 2 < s.size()) {
+      out += static_cast<char>(std::strtol(s.substr(i + 1, 2).c_str(), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  while (out.size() > 1 && out.back() == '/') out.pop_back();
+  return out;
+}
+
+void applyStart(const ff::VariableInfo& v, const ff::Model::Binding& b) {
+  if (!v.start) return;
+  switch (v.type) {
+    case ff::Type::Real: *static_cast<double*>(b.ptr) = std::strtod(v.start, nullptr); break;
+    case ff::Type::Integer: *static_cast<int*>(b.ptr) = std::atoi(v.start); break;
+    case ff::Type::Boolean:
+      *static_cast<bool*>(b.ptr) = std::strcmp(v.start, "true") == 0 || std::strcmp(v.start, "1") == 0;
+      break;
+    case ff::Type::String: *static_cast<std::string*>(b.ptr) = v.start; break;
+  }
+}
+
+// Creates the model, checks that code and model description agree, applies start values.
+std::unique_ptr<ff::Model> makeModel(Instance* inst) {
+  ff::Context ctx;
+  ctx.instanceName = inst->name;
+  ctx.resourceDirectory = inst->resourceDir;
+  ctx.log = [inst](int status, const char* category, const std::string& msg) {
+    inst->log(static_cast<fmi2Status>(status), category, msg);
+  };
+  auto model = ff::createModel(std::move(ctx));
+  const ff::ModelInfo& info = ff::modelInfo();
+  const auto& bindings = model->bindings();
+  for (std::size_t i = 0; i < info.nVariables; ++i) {
+    const ff::VariableInfo& v = info.variables[i];
+    if (v.vr >= bindings.size() || !bindings[v.vr].ptr || bindings[v.vr].type != v.type)
+      throw ff::Error(std::string("variable '") + v.name + "' (valueReference " + std::to_string(v.vr) +
+                      ") of the model description is not bound by the model code");
+    applyStart(v, bindings[v.vr]);
+  }
+  return model;
+}
+
+// May this variable be set in the instance's current state? Empty string if yes, else why not.
+std::string setRule(const Instance* inst, const ff::VariableInfo& v) {
+  if (v.variability == ff::Variability::constant) return "is a constant";
+  if (v.causality == ff::Causality::independent) return "is the independent variable";
+  const bool beforeInit = inst->state == State::instantiated || inst->state == State::initializationMode;
+  if (beforeInit) {
+    if (v.causality == ff::Causality::input) return {};
+    if (v.initial == ff::Initial::exact || v.initial == ff::Initial::approx) return {};
+    return std::string("is a calculated ") + causalityName(v.causality) + " and cannot be set";
+  }
+  if (v.causality == ff::Causality::input) return {};
+  if (v.causality == ff::Causality::parameter && v.variability == ff::Variability::tunable) return {};
+  if (v.causality == ff::Causality::parameter)
+    return "is a fixed parameter and cannot be set after initialization";
+  return std::string("is a ") + causalityName(v.causality) + " and cannot be set after initialization";
+}
+
+template <class T>
+fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi2ValueReference vr[],
+                     size_t nvr, const T value[]) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, call, kSettable)) return fmi2Error;
+  if (nvr > 0 && (!vr || !value)) {
+    inst->error(std::string(call) + ": null value-reference or value array");
+    return fmi2Error;
+  }
+  // Validate everything first so that a rejected call changes nothing.
+  for (size_t i = 0; i < nvr; ++i) {
+    const ff::VariableInfo* v = lookup(vr[i], type);
+    if (!v) {
+      inst->error(std::string(call) + ": no " + typeName(type) + " variable has valueReference " +
+                  std::to_string(vr[i]));
+      return fmi2Error;
+    }
+    const std::string why = setRule(inst, *v);
+    if (!why.empty()) {
+      inst->error(std::string(call) + ": variable '" + v->name + "' " + why);
+      return fmi2Error;
+    }
+    if constexpr (std::is_same_v<T, fmi2Real>) {
+      if (!std::isfinite(value[i])) {
+        inst->error(std::string(call) + ": variable '" + v->name + "' = " + std::to_string(value[i]) +
+                    " is not finite");
+        return fmi2Error;
+      }
+    }
+    if constexpr (std::is_same_v<T, fmi2String>) {
+      if (!value[i]) {
+        inst->error(std::string(call) + ": variable '" + v->name + "': null string");
+        return fmi2Error;
+      }
+    }
+  }
+  const auto& b = inst->model->bindings();
+  for (size_t i = 0; i < nvr; ++i) {
+    void* p = b[vr[i]].ptr;
+    if constexpr (std::is_same_v<T, fmi2Real>) *static_cast<double*>(p) = value[i];
+    if constexpr (std::is_same_v<T, fmi2Integer>) *static_cast<int*>(p) = value[i];
+    if constexpr (std::is_same_v<T, fmi2Boolean>) *static_cast<bool*>(p) = value[i] != fmi2False;
+    if constexpr (std::is_same_v<T, fmi2String>) *static_cast<std::string*>(p) = value[i];
+  }
+  if (nvr > 0) inst->dirty = true;
+  return fmi2OK;
+}
+
+// Outputs that depend on freshly set inputs or parameters are recomputed before a read.
+fmi2Status refresh(Instance* inst, const char* call) {
+  if (!inst->dirty) return fmi2OK;
+  return guarded(
+      inst, call,
+      [&] {
+        if (inst->state == State::initializationMode)
+          inst->model->initialize(inst->tStart);
+        else if (inst->state == State::stepComplete)
+          inst->model->updateOutputs();
+        inst->dirty = false;
+        return fmi2OK;
+      },
+      inst->state);
+}
+
+template <class T>
+fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi2ValueReference vr[],
+                     size_t nvr, T value[]) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, call, kGettable)) return fmi2Error;
+  if (nvr > 0 && (!vr || !value)) {
+    inst->error(std::string(call) + ": null value-reference or value array");
+    return fmi2Error;
+  }
+  const fmi2Status st = refresh(inst, call);
+  if (st > fmi2Warning) return st;
+  const auto& b = inst->model->bindings();
+  for (size_t i = 0; i < nvr; ++i) {
+    if (!lookup(vr[i], type)) {
+      inst->error(std::string(call) + ": no " + typeName(type) + " variable has valueReference " +
+                  std::to_string(vr[i]));
+      return fmi2Error;
+    }
+    const void* p = b[vr[i]].ptr;
+    if constexpr (std::is_same_v<T, fmi2Real>) value[i] = *static_cast<const double*>(p);
+    if constexpr (std::is_same_v<T, fmi2Integer>) value[i] = *static_cast<const int*>(p);
+    if constexpr (std::is_same_v<T, fmi2Boolean>) value[i] = *static_cast<const bool*>(p) ? fmi2True : fmi2False;
+    if constexpr (std::is_same_v<T, fmi2String>) value[i] = static_cast<const std::string*>(p)->c_str();
+  }
+  return fmi2OK;
+}
+
+void snapshotVariables(const ff::Model& model, ff::StateWriter& w) {
+  const ff::ModelInfo& info = ff::modelInfo();
+  const auto& b = model.bindings();
+  for (std::size_t i = 0; i < info.nVariables; ++i) {
+    const ff::VariableInfo& v = info.variables[i];
+    const void* p = b[v.vr].ptr;
+    switch (v.type) {
+      case ff::Type::Real: w.put(*static_cast<const double*>(p)); break;
+      case ff::Type::Integer: w.put(*static_cast<const int*>(p)); break;
+      case ff::Type::Boolean: w.put(*static_cast<const bool*>(p)); break;
+      case ff::Type::String: w.put(*static_cast<const std::string*>(p)); break;
+    }
+  }
+}
+
+void restoreVariables(ff::Model& model, ff::StateReader& r) {
+  const ff::ModelInfo& info = ff::modelInfo();
+  const auto& b = model.bindings();
+  for (std::size_t i = 0; i < info.nVariables; ++i) {
+    const ff::VariableInfo& v = info.variables[i];
+    void* p = b[v.vr].ptr;
+    switch (v.type) {
+      case ff::Type::Real: r.get(*static_cast<double*>(p)); break;
+      case ff::Type::Integer: r.get(*static_cast<int*>(p)); break;
+      case ff::Type::Boolean: r.get(*static_cast<bool*>(p)); break;
+      case ff::Type::String: r.get(*static_cast<std::string*>(p)); break;
+    }
+  }
+}
+
+Snapshot takeSnapshot(const Instance* inst) {
+  Snapshot s;
+  s.state = inst->state;
+  s.time = inst->time;
+  s.dirty = inst->dirty;
+  s.terminateRequested = inst->model->terminateRequested();
+  ff::StateWriter vars;
+  snapshotVariables(*inst->model, vars);
+  s.variables = std::move(vars.bytes());
+  s.inputDerivatives = inst->model->inputDerivatives();
+  s.inputDerivativeTime = inst->model->inputDerivativeTime();
+  ff::StateWriter m;
+  inst->model->saveState(m);
+  s.model = std::move(m.bytes());
+  return s;
+}
+
+void applySnapshot(Instance* inst, const Snapshot& s) {
+  ff::StateReader vars(s.variables.data(), s.variables.size());
+  restoreVariables(*inst->model, vars);
+  ff::StateReader m(s.model.data(), s.model.size());
+  inst->model->loadState(m);
+  inst->model->inputDerivatives() = s.inputDerivatives;
+  inst->model->inputDerivativeTime() = s.inputDerivativeTime;
+  inst->model->setTerminateRequested(s.terminateRequested);
+  inst->state = s.state;
+  inst->time = s.time;
+  inst->dirty = s.dirty;
+}
+
+// Serialized layout: magic, GUID, then the snapshot fields.
+constexpr std::uint32_t kMagic = 0x31534646;  // "FFS1"
+
+}  // namespace
+
+extern "C" {
+
+const char* fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+const char* fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions* functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn) {
+  (void)visible;
+  fmi2CallbackLogger logger = functions ? functions->logger : nullptr;
+  fmi2ComponentEnvironment env = functions ? functions->componentEnvironment : nullptr;
+  const char* name = instanceName ? instanceName : "";
+  auto fail = [&](const std::string& msg) -> fmi2Component {
+    if (logger) logger(env, name, fmi2Error, "logStatusError", "fmi2Instantiate: %s", msg.c_str());
+    return nullptr;
+  };
+  if (!instanceName || !*instanceName) return fail("instanceName must be a non-empty string");
+  if (fmuType != fmi2CoSimulation) return fail("this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation)");
+  const ff::ModelInfo& info = ff::modelInfo();
+  if (!fmuGUID || std::strcmp(fmuGUID, info.guid) != 0)
+    return fail(std::string("GUID '") + (fmuGUID ? fmuGUID : "(null)") + "' does not match the FMU's '" + info.guid +
+                "'");
+  try {
+    auto inst = std::make_unique<Instance>();
+    inst->name = name;
+    inst->logger = logger;
+    inst->env = env;
+    inst->loggingOn = loggingOn != fmi2False;
+    inst->categoryOn.assign(info.nLogCategories, true);
+    inst->resourceDir = uriToPath(fmuResourceLocation);
+    inst->model = makeModel(inst.get());
+    return inst.release();
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+}
+
+void fmi2FreeInstance(fmi2Component c) {
+  Instance* inst = asInstance(c);
+  if (!inst) return;
+  delete inst;
+}
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
+                               const fmi2String categories[]) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2SetDebugLogging", kAfterInstantiation)) return fmi2Error;
+  const ff::ModelInfo& info = ff::modelInfo();
+  inst->loggingOn = loggingOn != fmi2False;
+  if (nCategories == 0) {
+    inst->categoryOn.assign(info.nLogCategories, true);
+    return fmi2OK;
+  }
+  std::vector<bool> on(info.nLogCategories, false);
+  for (size_t k = 0; k < nCategories; ++k) {
+    bool found = false;
+    for (std::size_t i = 0; i < info.nLogCategories; ++i)
+      if (categories[k] && std::strcmp(categories[k], info.logCategories[i]) == 0) on[i] = found = true;
+    if (!found) {
+      inst->error(std::string("fmi2SetDebugLogging: unknown log category '") +
+                  (categories[k] ? categories[k] : "(null)") + "'");
+      return fmi2Error;
+    }
+  }
+  inst->categoryOn = on;
+  return fmi2OK;
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
+  (void)toleranceDefined;
+  (void)tolerance;
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2SetupExperiment", mask({State::instantiated}))) return fmi2Error;
+  if (!std::isfinite(startTime) || (stopTimeDefined && !(stopTime >= startTime))) {
+    inst->error("fmi2SetupExperiment: startTime " + std::to_string(startTime) + " / stopTime " +
+                std::to_string(stopTime) + " are not a valid interval");
+    return fmi2Error;
+  }
+  return guarded(inst, "fmi2SetupExperiment", [&] {
+    inst->tStart = inst->time = startTime;
+    inst->stopTimeDefined = stopTimeDefined != fmi2False;
+    inst->tStop = stopTime;
+    inst->model->setupExperiment(startTime, inst->stopTimeDefined, stopTime);
+    return fmi2OK;
+  }, State::instantiated);
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2EnterInitializationMode", mask({State::instantiated}))) return fmi2Error;
+  inst->state = State::initializationMode;
+  inst->dirty = true;
+  return fmi2OK;
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2ExitInitializationMode", mask({State::initializationMode}))) return fmi2Error;
+  return guarded(inst, "fmi2ExitInitializationMode", [&] {
+    inst->model->initialize(inst->tStart);
+    inst->dirty = false;
+    inst->state = State::stepComplete;
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2Terminate(fmi2Component c) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2Terminate", mask({State::stepComplete, State::stepFailed, State::stepCanceled})))
+    return fmi2Error;
+  inst->state = State::terminated;
+  return fmi2OK;
+}
+
+fmi2Status fmi2Reset(fmi2Component c) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2Reset", kAfterInstantiation)) return fmi2Error;
+  return guarded(inst, "fmi2Reset", [&] {
+    inst->model.reset();
+    inst->model = makeModel(inst);
+    inst->state = State::instantiated;
+    inst->time = inst->tStart = 0.0;
+    inst->stopTimeDefined = false;
+    inst->dirty = true;
+    inst->lastStepStatus = fmi2OK;
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
+  return getValues(c, "fmi2GetReal", ff::Type::Real, vr, nvr, value);
+}
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
+  return getValues(c, "fmi2GetInteger", ff::Type::Integer, vr, nvr, value);
+}
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
+  return getValues(c, "fmi2GetBoolean", ff::Type::Boolean, vr, nvr, value);
+}
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
+  return getValues(c, "fmi2GetString", ff::Type::String, vr, nvr, value);
+}
+fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
+  return setValues(c, "fmi2SetReal", ff::Type::Real, vr, nvr, value);
+}
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
+  return setValues(c, "fmi2SetInteger", ff::Type::Integer, vr, nvr, value);
+}
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
+  return setValues(c, "fmi2SetBoolean", ff::Type::Boolean, vr, nvr, value);
+}
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
+  return setValues(c, "fmi2SetString", ff::Type::String, vr, nvr, value);
+}
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetFMUstate", kAfterInstantiation)) return fmi2Error;
+  if (!state) {
+    inst->error("fmi2GetFMUstate: null FMUstate pointer");
+    return fmi2Error;
+  }
+  return guarded(inst, "fmi2GetFMUstate", [&] {
+    auto snap = std::make_unique<Snapshot>(takeSnapshot(inst));
+    if (*state) delete static_cast<Snapshot*>(*state);  // the standard lets the importer reuse a state
+    *state = snap.release();
+    return fmi2OK;
+  }, inst->state);
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2SetFMUstate", kAfterInstantiation)) return fmi2Error;
+  if (!state) {
+    inst->error("fmi2SetFMUstate: null FMUstate");
+    return fmi2Error;
+  }
+  return guarded(inst, "fmi2SetFMUstate", [&] {
+    applySnapshot(inst, *static_cast<const Snapshot*>(state));
+    return fmi2OK;
+  });
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2FreeFMUstate", kAfterInstantiation)) return fmi2Error;
+  if (state && *state) {
+    delete static_cast<Snapshot*>(*state);
+    *state = nullptr;
+  }
+  return fmi2OK;
+}
+
+namespace {
+std::vector<std::uint8_t> serialize(const Snapshot& s) {
+  ff::StateWriter w;
+  w.put(kMagic);
+  w.put(std::string(ff::modelInfo().guid));
+  w.put(static_cast<unsigned>(s.state));
+  w.put(s.time);
+  w.put(s.dirty);
+  w.put(s.terminateRequested);
+  w.put(s.variables);
+  w.put(s.inputDerivatives);
+  w.put(s.inputDerivativeTime);
+  w.put(s.model);
+  return std::move(w.bytes());
+}
+}  // namespace
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2SerializedFMUstateSize", kAfterInstantiation)) return fmi2Error;
+  if (!state || !size) {
+    inst->error("fmi2SerializedFMUstateSize: null FMUstate or size pointer");
+    return fmi2Error;
+  }
+  return guarded(inst, "fmi2SerializedFMUstateSize", [&] {
+    *size = serialize(*static_cast<const Snapshot*>(state)).size();
+    return fmi2OK;
+  }, inst->state);
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2SerializeFMUstate", kAfterInstantiation)) return fmi2Error;
+  if (!state || !bytes) {
+    inst->error("fmi2SerializeFMUstate: null FMUstate or buffer");
+    return fmi2Error;
+  }
+  return guarded(inst, "fmi2SerializeFMUstate", [&] {
+    const auto data = serialize(*static_cast<const Snapshot*>(state));
+    if (size < data.size())
+      throw ff::Error("buffer of " + std::to_string(size) + " bytes is smaller than the state (" +
+                      std::to_string(data.size()) + " bytes, see fmi2SerializedFMUstateSize)");
+    std::memcpy(bytes, data.data(), data.size());
+    return fmi2OK;
+  }, inst->state);
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2DeSerializeFMUstate", kAfterInstantiation)) return fmi2Error;
+  if (!state || (!bytes && size > 0)) {
+    inst->error("fmi2DeSerializeFMUstate: null buffer or FMUstate pointer");
+    return fmi2Error;
+  }
+  return guarded(inst, "fmi2DeSerializeFMUstate", [&] {
+    ff::StateReader r(reinterpret_cast<const std::uint8_t*>(bytes), size);
+    std::uint32_t magic = 0;
+    r.get(magic);
+    if (magic != kMagic) throw ff::Error("the bytes are not a serialized FlexFlight FMU state");
+    std::string guid;
+    r.get(guid);
+    if (guid != ff::modelInfo().guid)
+      throw ff::Error("the state was serialized by another FMU (GUID " + guid + ")");
+    auto s = std::make_unique<Snapshot>();
+    unsigned st = 0;
+    r.get(st);
+    s->state = static_cast<State>(st);
+    r.get(s->time);
+    r.get(s->dirty);
+    r.get(s->terminateRequested);
+    r.get(s->variables);
+    r.get(s->inputDerivatives);
+    r.get(s->inputDerivativeTime);
+    r.get(s->model);
+    if (*state) delete static_cast<Snapshot*>(*state);
+    *state = s.release();
+    return fmi2OK;
+  }, inst->state);
+}
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
+                                        const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[]) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetDirectionalDerivative", kGettable)) return fmi2Error;
+  inst->error("fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=\"false\")");
+  return fmi2Error;
+}
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                       const fmi2Integer order[], const fmi2Real value[]) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2SetRealInputDerivatives", kSettable)) return fmi2Error;
+  if (nvr > 0 && (!vr || !order || !value)) {
+    inst->error("fmi2SetRealInputDerivatives: null argument array");
+    return fmi2Error;
+  }
+  for (size_t i = 0; i < nvr; ++i) {
+    const ff::VariableInfo* v = lookup(vr[i], ff::Type::Real);
+    if (!v || v->causality != ff::Causality::input) {
+      inst->error("fmi2SetRealInputDerivatives: valueReference " + std::to_string(vr[i]) +
+                  " is not a Real input");
+      return fmi2Error;
+    }
+    if (order[i] != 1) {
+      inst->error(std::string("fmi2SetRealInputDerivatives: variable '") + v->name + "': order " +
+                  std::to_string(order[i]) + " not supported (inputs are interpolated linearly, order 1)");
+      return fmi2Error;
+    }
+    if (!std::isfinite(value[i])) {
+      inst->error(std::string("fmi2SetRealInputDerivatives: variable '") + v->name + "': derivative " +
+                  std::to_string(value[i]) + " is not finite");
+      return fmi2Error;
+    }
+  }
+  auto& der = inst->model->inputDerivatives();
+  for (size_t i = 0; i < nvr; ++i) der[vr[i]] = value[i];
+  inst->model->inputDerivativeTime() = inst->time;
+  return fmi2OK;
+}
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2Integer[],
+                                        fmi2Real[]) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetRealOutputDerivatives", kGettable)) return fmi2Error;
+  inst->error("fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder=\"0\")");
+  return fmi2Error;
+}
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
+                      fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
+  (void)noSetFMUStatePriorToCurrentPoint;
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2DoStep", mask({State::stepComplete}))) return fmi2Error;
+  const double t = currentCommunicationPoint, h = communicationStepSize;
+  if (!std::isfinite(t) || !std::isfinite(h) || h <= 0.0) {
+    inst->error("fmi2DoStep: communicationStepSize " + std::to_string(h) + " at t = " + std::to_string(t) +
+                " must be finite and > 0");
+    return fmi2Error;
+  }
+  // The importer's time must be the FMU's: a gap means a lost or repeated step.
+  const double tol = 1e-9 * std::max(1.0, std::fabs(inst->time));
+  if (std::fabs(t - inst->time) > tol) {
+    inst->error("fmi2DoStep: currentCommunicationPoint " + std::to_string(t) + " differs from the FMU time " +
+                std::to_string(inst->time));
+    return fmi2Error;
+  }
+  if (inst->stopTimeDefined && t + h > inst->tStop + tol) {
+    inst->error("fmi2DoStep: step to " + std::to_string(t + h) + " goes beyond the stopTime " +
+                std::to_string(inst->tStop) + " given to fmi2SetupExperiment");
+    return fmi2Error;
+  }
+  inst->model->inputDerivativeTime() = t;
+  const fmi2Status st = guarded(inst, "fmi2DoStep", [&] {
+    inst->model->step(t, h);
+    return fmi2OK;
+  });
+  if (st == fmi2OK) {
+    inst->time = t + h;
+    inst->dirty = false;
+    // Input derivatives hold for one communication step only.
+    auto& der = inst->model->inputDerivatives();
+    std::fill(der.begin(), der.end(), 0.0);
+    if (inst->model->terminateRequested()) {
+      inst->lastStepStatus = fmi2Discard;
+      inst->state = State::stepFailed;
+      return fmi2Discard;
+    }
+  } else if (st == fmi2Discard) {
+    inst->state = State::stepFailed;
+  }
+  inst->lastStepStatus = st;
+  return st;
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c) {
+  Instance* inst = asInstance(c);
+  // doStep always completes synchronously, so there is never a step in progress to cancel.
+  if (!allowed(inst, "fmi2CancelStep", mask({State::stepInProgress}))) return fmi2Error;
+  inst->state = State::stepCanceled;
+  return fmi2OK;
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetStatus", kStatusQuery)) return fmi2Error;
+  if (s == fmi2DoStepStatus && value) {
+    *value = inst->lastStepStatus;
+    return fmi2OK;
+  }
+  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetStatus: status kind " + std::to_string(s) + " not available");
+  return fmi2Discard;
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetRealStatus", kStatusQuery)) return fmi2Error;
+  if (s == fmi2LastSuccessfulTime && value) {
+    *value = inst->time;
+    return fmi2OK;
+  }
+  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetRealStatus: status kind " + std::to_string(s) + " not available");
+  return fmi2Discard;
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer*) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetIntegerStatus", kStatusQuery)) return fmi2Error;
+  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetIntegerStatus: status kind " + std::to_string(s) + " not available");
+  return fmi2Discard;
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetBooleanStatus", kStatusQuery)) return fmi2Error;
+  if (s == fmi2Terminated && value) {
+    *value = inst->model->terminateRequested() ? fmi2True : fmi2False;
+    return fmi2OK;
+  }
+  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetBooleanStatus: status kind " + std::to_string(s) + " not available");
+  return fmi2Discard;
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String*) {
+  Instance* inst = asInstance(c);
+  if (!allowed(inst, "fmi2GetStringStatus", kStatusQuery)) return fmi2Error;
+  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetStringStatus: status kind " + std::to_string(s) + " not available");
+  return fmi2Discard;
+}
+
+}  // extern "C"
