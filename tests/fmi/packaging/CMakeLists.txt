@@ -1,0 +1,14 @@
+# Every packaged FMU is a well-formed, self-contained archive (checked after unpacking, with ldd).
+get_property(fmus GLOBAL PROPERTY FLEXFLIGHT_FMUS)
+set(files "")
+foreach(f ${fmus})
+  get_target_property(dir ${f}_fmu LIBRARY_OUTPUT_DIRECTORY)  # <out>/<name>/binaries/linux64
+  get_filename_component(dir ${dir}/../../.. ABSOLUTE)
+  list(APPEND files ${dir}/${f}.fmu)
+endforeach()
+add_test(NAME fmu_archives_self_contained
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_fmu_archive.py ${files})
+add_test(NAME fmu_archive_checker_catches_leaks
+         COMMAND ${CMAKE_COMMAND} -E env
+                 sh -c "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_leaky_fmu.py leaky.fmu && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_fmu_archive.py --expect-failure leaky.fmu"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
