@@ -43,8 +43,8 @@ constexpr unsigned mask(std::initializer_list<State> states) {
 
 // Where each call is allowed (FMI 2.0 CS state machine, table in section 4.2.4).
 constexpr unsigned kAfterInstantiation =
-    mask({State::instantiated, State::initializationMode, State::stepComplete, State::stepFailed,
-          State::stepCanceled, State::terminated, State::error});
+    mask({State::instantiated, State::initializationMode, State::stepComplete, State::stepFailed, State::stepCanceled,
+          State::terminated, State::error});
 constexpr unsigned kGettable = mask({State::initializationMode, State::stepComplete, State::stepFailed,
                                      State::stepCanceled, State::terminated, State::error});
 constexpr unsigned kSettable = mask({State::instantiated, State::initializationMode, State::stepComplete});
@@ -128,7 +128,9 @@ struct Instance {
   void error(const std::string& msg) const { log(fmi2Error, "logStatusError", msg); }
 };
 
-Instance* asInstance(fmi2Component c) { return static_cast<Instance*>(c); }
+Instance* asInstance(fmi2Component c) {
+  return static_cast<Instance*>(c);
+}
 
 // Checks that `call` is allowed now; logs and returns false otherwise.
 bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
@@ -252,14 +254,13 @@ std::string setRule(const Instance* inst, const ff::VariableInfo& v) {
   }
   if (v.causality == ff::Causality::input) return {};
   if (v.causality == ff::Causality::parameter && v.variability == ff::Variability::tunable) return {};
-  if (v.causality == ff::Causality::parameter)
-    return "is a fixed parameter and cannot be set after initialization";
+  if (v.causality == ff::Causality::parameter) return "is a fixed parameter and cannot be set after initialization";
   return std::string("is a ") + causalityName(v.causality) + " and cannot be set after initialization";
 }
 
 template <class T>
-fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi2ValueReference vr[],
-                     size_t nvr, const T value[]) {
+fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi2ValueReference vr[], size_t nvr,
+                     const T value[]) {
   Instance* inst = asInstance(c);
   if (!allowed(inst, call, kSettable)) return fmi2Error;
   if (nvr > 0 && (!vr || !value)) {
@@ -322,8 +323,8 @@ fmi2Status refresh(Instance* inst, const char* call) {
 }
 
 template <class T>
-fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi2ValueReference vr[],
-                     size_t nvr, T value[]) {
+fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi2ValueReference vr[], size_t nvr,
+                     T value[]) {
   Instance* inst = asInstance(c);
   if (!allowed(inst, call, kGettable)) return fmi2Error;
   if (nvr > 0 && (!vr || !value)) {
@@ -415,8 +416,12 @@ constexpr std::uint32_t kMagic = 0x31534646;  // "FFS1"
 
 extern "C" {
 
-const char* fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
-const char* fmi2GetVersion(void) { return fmi2Version; }
+const char* fmi2GetTypesPlatform(void) {
+  return fmi2TypesPlatform;
+}
+const char* fmi2GetVersion(void) {
+  return fmi2Version;
+}
 
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions* functions,
@@ -430,7 +435,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     return nullptr;
   };
   if (!instanceName || !*instanceName) return fail("instanceName must be a non-empty string");
-  if (fmuType != fmi2CoSimulation) return fail("this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation)");
+  if (fmuType != fmi2CoSimulation)
+    return fail("this FMU supports Co-Simulation only (fmuType must be fmi2CoSimulation)");
   const ff::ModelInfo& info = ff::modelInfo();
   if (!fmuGUID || std::strcmp(fmuGUID, info.guid) != 0)
     return fail(std::string("GUID '") + (fmuGUID ? fmuGUID : "(null)") + "' does not match the FMU's '" + info.guid +
@@ -481,8 +487,8 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
   return fmi2OK;
 }
 
-fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance, fmi2Real startTime,
+                               fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
   (void)toleranceDefined;
   (void)tolerance;
   Instance* inst = asInstance(c);
@@ -492,13 +498,16 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                 std::to_string(stopTime) + " are not a valid interval");
     return fmi2Error;
   }
-  return guarded(inst, "fmi2SetupExperiment", [&] {
-    inst->tStart = inst->time = startTime;
-    inst->stopTimeDefined = stopTimeDefined != fmi2False;
-    inst->tStop = stopTime;
-    inst->model->setupExperiment(startTime, inst->stopTimeDefined, stopTime);
-    return fmi2OK;
-  }, State::instantiated);
+  return guarded(
+      inst, "fmi2SetupExperiment",
+      [&] {
+        inst->tStart = inst->time = startTime;
+        inst->stopTimeDefined = stopTimeDefined != fmi2False;
+        inst->tStop = stopTime;
+        inst->model->setupExperiment(startTime, inst->stopTimeDefined, stopTime);
+        return fmi2OK;
+      },
+      State::instantiated);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
@@ -575,12 +584,15 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
     inst->error("fmi2GetFMUstate: null FMUstate pointer");
     return fmi2Error;
   }
-  return guarded(inst, "fmi2GetFMUstate", [&] {
-    auto snap = std::make_unique<Snapshot>(takeSnapshot(inst));
-    if (*state) delete static_cast<Snapshot*>(*state);  // the standard lets the importer reuse a state
-    *state = snap.release();
-    return fmi2OK;
-  }, inst->state);
+  return guarded(
+      inst, "fmi2GetFMUstate",
+      [&] {
+        auto snap = std::make_unique<Snapshot>(takeSnapshot(inst));
+        if (*state) delete static_cast<Snapshot*>(*state);  // the standard lets the importer reuse a state
+        *state = snap.release();
+        return fmi2OK;
+      },
+      inst->state);
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
@@ -630,10 +642,13 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_
     inst->error("fmi2SerializedFMUstateSize: null FMUstate or size pointer");
     return fmi2Error;
   }
-  return guarded(inst, "fmi2SerializedFMUstateSize", [&] {
-    *size = serialize(*static_cast<const Snapshot*>(state)).size();
-    return fmi2OK;
-  }, inst->state);
+  return guarded(
+      inst, "fmi2SerializedFMUstateSize",
+      [&] {
+        *size = serialize(*static_cast<const Snapshot*>(state)).size();
+        return fmi2OK;
+      },
+      inst->state);
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
@@ -643,14 +658,17 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte b
     inst->error("fmi2SerializeFMUstate: null FMUstate or buffer");
     return fmi2Error;
   }
-  return guarded(inst, "fmi2SerializeFMUstate", [&] {
-    const auto data = serialize(*static_cast<const Snapshot*>(state));
-    if (size < data.size())
-      throw ff::Error("buffer of " + std::to_string(size) + " bytes is smaller than the state (" +
-                      std::to_string(data.size()) + " bytes, see fmi2SerializedFMUstateSize)");
-    std::memcpy(bytes, data.data(), data.size());
-    return fmi2OK;
-  }, inst->state);
+  return guarded(
+      inst, "fmi2SerializeFMUstate",
+      [&] {
+        const auto data = serialize(*static_cast<const Snapshot*>(state));
+        if (size < data.size())
+          throw ff::Error("buffer of " + std::to_string(size) + " bytes is smaller than the state (" +
+                          std::to_string(data.size()) + " bytes, see fmi2SerializedFMUstateSize)");
+        std::memcpy(bytes, data.data(), data.size());
+        return fmi2OK;
+      },
+      inst->state);
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
@@ -660,34 +678,37 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
     inst->error("fmi2DeSerializeFMUstate: null buffer or FMUstate pointer");
     return fmi2Error;
   }
-  return guarded(inst, "fmi2DeSerializeFMUstate", [&] {
-    ff::StateReader r(reinterpret_cast<const std::uint8_t*>(bytes), size);
-    std::uint32_t magic = 0;
-    r.get(magic);
-    if (magic != kMagic) throw ff::Error("the bytes are not a serialized FlexFlight FMU state");
-    std::string guid;
-    r.get(guid);
-    if (guid != ff::modelInfo().guid)
-      throw ff::Error("the state was serialized by another FMU (GUID " + guid + ")");
-    auto s = std::make_unique<Snapshot>();
-    unsigned st = 0;
-    r.get(st);
-    s->state = static_cast<State>(st);
-    r.get(s->time);
-    r.get(s->dirty);
-    r.get(s->terminateRequested);
-    r.get(s->variables);
-    r.get(s->inputDerivatives);
-    r.get(s->inputDerivativeTime);
-    r.get(s->model);
-    if (*state) delete static_cast<Snapshot*>(*state);
-    *state = s.release();
-    return fmi2OK;
-  }, inst->state);
+  return guarded(
+      inst, "fmi2DeSerializeFMUstate",
+      [&] {
+        ff::StateReader r(reinterpret_cast<const std::uint8_t*>(bytes), size);
+        std::uint32_t magic = 0;
+        r.get(magic);
+        if (magic != kMagic) throw ff::Error("the bytes are not a serialized FlexFlight FMU state");
+        std::string guid;
+        r.get(guid);
+        if (guid != ff::modelInfo().guid)
+          throw ff::Error("the state was serialized by another FMU (GUID " + guid + ")");
+        auto s = std::make_unique<Snapshot>();
+        unsigned st = 0;
+        r.get(st);
+        s->state = static_cast<State>(st);
+        r.get(s->time);
+        r.get(s->dirty);
+        r.get(s->terminateRequested);
+        r.get(s->variables);
+        r.get(s->inputDerivatives);
+        r.get(s->inputDerivativeTime);
+        r.get(s->model);
+        if (*state) delete static_cast<Snapshot*>(*state);
+        *state = s.release();
+        return fmi2OK;
+      },
+      inst->state);
 }
 
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
-                                        const fmi2ValueReference[], size_t, const fmi2Real[], fmi2Real[]) {
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2ValueReference[],
+                                        size_t, const fmi2Real[], fmi2Real[]) {
   Instance* inst = asInstance(c);
   if (!allowed(inst, "fmi2GetDirectionalDerivative", kGettable)) return fmi2Error;
   inst->error("fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=\"false\")");
@@ -705,8 +726,7 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
   for (size_t i = 0; i < nvr; ++i) {
     const ff::VariableInfo* v = lookup(vr[i], ff::Type::Real);
     if (!v || v->causality != ff::Causality::input) {
-      inst->error("fmi2SetRealInputDerivatives: valueReference " + std::to_string(vr[i]) +
-                  " is not a Real input");
+      inst->error("fmi2SetRealInputDerivatives: valueReference " + std::to_string(vr[i]) + " is not a Real input");
       return fmi2Error;
     }
     if (order[i] != 1) {
@@ -813,7 +833,8 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer*) {
   Instance* inst = asInstance(c);
   if (!allowed(inst, "fmi2GetIntegerStatus", kStatusQuery)) return fmi2Error;
-  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetIntegerStatus: status kind " + std::to_string(s) + " not available");
+  inst->log(fmi2Discard, "logStatusDiscard",
+            "fmi2GetIntegerStatus: status kind " + std::to_string(s) + " not available");
   return fmi2Discard;
 }
 
@@ -824,14 +845,16 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boo
     *value = inst->model->terminateRequested() ? fmi2True : fmi2False;
     return fmi2OK;
   }
-  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetBooleanStatus: status kind " + std::to_string(s) + " not available");
+  inst->log(fmi2Discard, "logStatusDiscard",
+            "fmi2GetBooleanStatus: status kind " + std::to_string(s) + " not available");
   return fmi2Discard;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String*) {
   Instance* inst = asInstance(c);
   if (!allowed(inst, "fmi2GetStringStatus", kStatusQuery)) return fmi2Error;
-  inst->log(fmi2Discard, "logStatusDiscard", "fmi2GetStringStatus: status kind " + std::to_string(s) + " not available");
+  inst->log(fmi2Discard, "logStatusDiscard",
+            "fmi2GetStringStatus: status kind " + std::to_string(s) + " not available");
   return fmi2Discard;
 }
 

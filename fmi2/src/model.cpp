@@ -32,10 +32,18 @@ void Model::bindAny(unsigned vr, Type type, void* ptr) {
   if (inputDerivative_.size() <= vr) inputDerivative_.resize(vr + 1, 0.0);
 }
 
-void Model::bind(unsigned vr, double* storage) { bindAny(vr, Type::Real, storage); }
-void Model::bind(unsigned vr, int* storage) { bindAny(vr, Type::Integer, storage); }
-void Model::bind(unsigned vr, bool* storage) { bindAny(vr, Type::Boolean, storage); }
-void Model::bind(unsigned vr, std::string* storage) { bindAny(vr, Type::String, storage); }
+void Model::bind(unsigned vr, double* storage) {
+  bindAny(vr, Type::Real, storage);
+}
+void Model::bind(unsigned vr, int* storage) {
+  bindAny(vr, Type::Integer, storage);
+}
+void Model::bind(unsigned vr, bool* storage) {
+  bindAny(vr, Type::Boolean, storage);
+}
+void Model::bind(unsigned vr, std::string* storage) {
+  bindAny(vr, Type::String, storage);
+}
 
 double Model::inputAt(unsigned vr, double tau) const {
   const double u = *static_cast<const double*>(bindings_.at(vr).ptr);

@@ -196,7 +196,7 @@ class Model {
     Type type{};
     void* ptr = nullptr;
   };
-  const std::vector<Binding>& bindings() const { return bindings_; }  // index = vr
+  const std::vector<Binding>& bindings() const { return bindings_; }    // index = vr
   std::vector<double>& inputDerivatives() { return inputDerivative_; }  // index = vr
   const std::vector<double>& inputDerivatives() const { return inputDerivative_; }
   double& inputDerivativeTime() { return inputDerivativeTime_; }

@@ -58,5 +58,7 @@ class Probe : public Model {
 };
 }  // namespace
 
-std::unique_ptr<Model> createModel(Context ctx) { return std::make_unique<Probe>(std::move(ctx)); }
+std::unique_ptr<Model> createModel(Context ctx) {
+  return std::make_unique<Probe>(std::move(ctx));
+}
 }  // namespace flexflight::fmi2
