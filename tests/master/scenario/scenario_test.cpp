@@ -1,0 +1,349 @@
+// The SSP scenario reader: a complete valid scenario parses into the expected structure; each
+// malformed case gives a single-line error "<file>:<line>: <what>" naming the culprit.
+// Scenarios are written into a temporary directory so that the line numbers are known here.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "flexflight/master/error.hpp"
+#include "flexflight/master/scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace flexflight::master;
+
+namespace {
+
+class ScenarioTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "ff_scenario_XXXXXX").string();
+    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+    // readScenario only needs the FMU files to exist; the model descriptions come later.
+    write("mass.fmu", "not opened by the reader");
+    write("spring.fmu", "not opened by the reader");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  // Expects readScenario (and, if vars given, validateScenario) to throw one line
+  // "<file>:<line>: ..." containing every fragment.
+  void expectError(const fs::path& ssd, const fs::path& file, long line, const std::vector<std::string>& fragments,
+                   const ComponentVariables* vars = nullptr) {
+    try {
+      Scenario sc = readScenario(ssd);
+      if (vars) validateScenario(sc, *vars);
+      FAIL() << "no error for " << ssd;
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+      EXPECT_EQ(msg.rfind(file.string() + ":" + std::to_string(line) + ": ", 0), 0u) << msg;
+      for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+    }
+  }
+
+  fs::path dir_;
+};
+
+const char* kHead =
+    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"                                              // 1
+    "<ssd:SystemStructureDescription version=\"1.0\" name=\"osc\"\n"                             // 2
+    "    xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n"                // 3
+    "    xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n"                     // 4
+    "    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n"            // 5
+    "    xmlns:ff=\"http://flexflight.org/master\">\n";                                         // 6
+
+// Variables as the model descriptions of tests/fmus/mass.xml and spring.xml declare them.
+std::vector<VariableDescription> massVars() {
+  auto v = [](const char* n, unsigned vr, VarType t, Causality c) {
+    VariableDescription d;
+    d.name = n;
+    d.vr = vr;
+    d.type = t;
+    d.causality = c;
+    d.variability = c == Causality::parameter ? Variability::fixed : Variability::continuous;
+    return d;
+  };
+  return {v("m", 0, VarType::Real, Causality::parameter),      v("x0", 3, VarType::Real, Causality::parameter),
+          v("n_sub", 5, VarType::Integer, Causality::parameter), v("F", 6, VarType::Real, Causality::input),
+          v("x", 7, VarType::Real, Causality::output),           v("v", 8, VarType::Real, Causality::output),
+          v("count", 9, VarType::Integer, Causality::output)};
+}
+std::vector<VariableDescription> springVars() {
+  auto v = [](const char* n, unsigned vr, VarType t, Causality c) {
+    VariableDescription d;
+    d.name = n;
+    d.vr = vr;
+    d.type = t;
+    d.causality = c;
+    return d;
+  };
+  return {v("k", 0, VarType::Real, Causality::parameter), v("x1", 3, VarType::Real, Causality::input),
+          v("x2", 4, VarType::Real, Causality::input),    v("F1", 7, VarType::Real, Causality::output),
+          v("F2", 8, VarType::Real, Causality::output),   v("n", 9, VarType::Integer, Causality::input)};
+}
+
+// Two components and one connection; `connection` is line 12.
+std::string twoComponents(const std::string& connection) {
+  return std::string(kHead) +
+         "  <ssd:System name=\"root\">\n"                                   // 7
+         "    <ssd:Elements>\n"                                             // 8
+         "      <ssd:Component name=\"mass1\" source=\"mass.fmu\"/>\n"      // 9
+         "      <ssd:Component name=\"spring\" source=\"spring.fmu\"/>\n"   // 10
+         "    </ssd:Elements><ssd:Connections>\n"                           // 11
+         "      " + connection + "\n"                                       // 12
+         "    </ssd:Connections>\n"
+         "  </ssd:System>\n"
+         "</ssd:SystemStructureDescription>\n";
+}
+
+}  // namespace
+
+TEST_F(ScenarioTest, ValidScenarioParsesEverything) {
+  write("masses.ssv",
+        "<?xml version=\"1.0\"?>\n"
+        "<ssv:ParameterSet version=\"1.0\" name=\"p\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\">\n"
+        "  <ssv:Parameters>\n"
+        "    <ssv:Parameter name=\"mass2.m\"><ssv:Real value=\"2.5\"/></ssv:Parameter>\n"
+        "    <ssv:Parameter name=\"mass2.n_sub\"><ssv:Integer value=\"7\"/></ssv:Parameter>\n"
+        "  </ssv:Parameters>\n"
+        "</ssv:ParameterSet>\n");
+  const auto ssd = write("osc.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"
+      "    <ssd:Elements>\n"
+      "      <ssd:Component name=\"mass1\" type=\"application/x-fmu-sharedlibrary\" source=\"mass.fmu\">\n"
+      "        <ssd:Connectors>\n"
+      "          <ssd:Connector name=\"F\" kind=\"input\"><ssc:Real/></ssd:Connector>\n"
+      "          <ssd:Connector name=\"x\" kind=\"output\"><ssc:Real/></ssd:Connector>\n"
+      "        </ssd:Connectors>\n"
+      "        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>\n"
+      "          <ssv:ParameterSet version=\"1.0\" name=\"m1\"><ssv:Parameters>\n"
+      "            <ssv:Parameter name=\"m\"><ssv:Real value=\"1.5\"/></ssv:Parameter>\n"
+      "            <ssv:Parameter name=\"x0\"><ssv:Real value=\"-0.25\"/></ssv:Parameter>\n"
+      "          </ssv:Parameters></ssv:ParameterSet>\n"
+      "        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n"
+      "      </ssd:Component>\n"
+      "      <ssd:Component name=\"mass2\" source=\"mass.fmu\"/>\n"
+      "      <ssd:Component name=\"spring\" source=\"spring.fmu\"/>\n"
+      "    </ssd:Elements>\n"
+      "    <ssd:Connections>\n"
+      "      <ssd:Connection startElement=\"spring\" startConnector=\"F1\" endElement=\"mass1\" endConnector=\"F\"/>\n"
+      "      <ssd:Connection startElement=\"mass1\" startConnector=\"x\" endElement=\"spring\" endConnector=\"x1\"/>\n"
+      "    </ssd:Connections>\n"
+      "    <ssd:ParameterBindings><ssd:ParameterBinding source=\"masses.ssv\"/></ssd:ParameterBindings>\n"
+      "  </ssd:System>\n"
+      "  <ssd:DefaultExperiment startTime=\"0.5\" stopTime=\"2.5\">\n"
+      "    <ssd:Annotations><ssc:Annotation type=\"org.flexflight.master\">\n"
+      "      <ff:Master algorithm=\"jacobi\" stepSize=\"0.01\" outputInterval=\"0.05\"\n"
+      "                 order=\"spring, mass1\" outputs=\"mass1.x,spring.F1\"/>\n"
+      "    </ssc:Annotation></ssd:Annotations>\n"
+      "  </ssd:DefaultExperiment>\n"
+      "</ssd:SystemStructureDescription>\n");
+  const Scenario sc = readScenario(ssd);
+  EXPECT_EQ(sc.name, "osc");
+  EXPECT_DOUBLE_EQ(sc.startTime, 0.5);
+  ASSERT_TRUE(sc.stopTime);
+  EXPECT_DOUBLE_EQ(*sc.stopTime, 2.5);
+  // order="spring, mass1": listed first, the unlisted mass2 keeps its document position after them.
+  ASSERT_EQ(sc.components.size(), 3u);
+  EXPECT_EQ(sc.components[0].name, "spring");
+  EXPECT_EQ(sc.components[1].name, "mass1");
+  EXPECT_EQ(sc.components[2].name, "mass2");
+  EXPECT_EQ(sc.components[1].fmuPath, (dir_ / "mass.fmu").lexically_normal());
+  EXPECT_EQ(sc.components[1].where.line, 9);
+  ASSERT_EQ(sc.components[1].connectors.size(), 2u);
+  EXPECT_EQ(sc.components[1].connectors[0].kind, "input");
+  EXPECT_EQ(sc.components[1].connectors[0].type, VarType::Real);
+  const auto& p1 = sc.components[1].parameters;
+  ASSERT_EQ(p1.size(), 2u);
+  EXPECT_EQ(p1[0].variable, "m");
+  EXPECT_EQ(p1[0].value, "1.5");
+  EXPECT_EQ(p1[1].variable, "x0");
+  EXPECT_EQ(p1[1].where.line, 17);
+  // System-level bindings from the .ssv land on their component, located in the .ssv.
+  const auto& p2 = sc.components[2].parameters;
+  ASSERT_EQ(p2.size(), 2u);
+  EXPECT_EQ(p2[0].variable, "m");
+  EXPECT_EQ(p2[0].value, "2.5");
+  EXPECT_EQ(p2[1].type, VarType::Integer);
+  EXPECT_EQ(p2[1].where.file, (dir_ / "masses.ssv").string());
+  EXPECT_EQ(p2[1].where.line, 5);
+  ASSERT_EQ(sc.connections.size(), 2u);
+  EXPECT_EQ(sc.connections[1].str(), "mass1.x -> spring.x1");
+  EXPECT_EQ(sc.connections[1].where.line, 26);
+  EXPECT_EQ(sc.master.algorithm, "jacobi");
+  EXPECT_DOUBLE_EQ(*sc.master.stepSize, 0.01);
+  EXPECT_DOUBLE_EQ(*sc.master.outputInterval, 0.05);
+  ASSERT_EQ(sc.master.outputs.size(), 2u);
+  EXPECT_EQ(sc.master.outputs[1].str(), "spring.F1");
+
+  const auto mv = massVars(), sv = springVars();
+  ComponentVariables vars{{"mass1", &mv}, {"mass2", &mv}, {"spring", &sv}};
+  EXPECT_NO_THROW(validateScenario(sc, vars));
+}
+
+TEST_F(ScenarioTest, MalformedXmlNamesFileAndLine) {
+  const auto ssd = write("bad.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"                               // 7
+      "    <ssd:Elements>\n"                                         // 8
+      "      <ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"   // 9 (never closed)
+      "    </ssd:Elements>\n"                                        // 10
+      "  </ssd:System>\n"
+      "</ssd:SystemStructureDescription>\n");
+  expectError(ssd, ssd, 10, {"malformed XML", "Component"});
+}
+
+TEST_F(ScenarioTest, WrongRootNamespace) {
+  const auto ssd = write("ns.ssd",
+      "<?xml version=\"1.0\"?>\n"
+      "<SystemStructureDescription version=\"1.0\" name=\"x\"><System name=\"s\"/></SystemStructureDescription>\n");
+  expectError(ssd, ssd, 2, {"SystemStructureDescription", "http://ssp-standard.org/SSP1/SystemStructureDescription"});
+}
+
+TEST_F(ScenarioTest, MissingFmuNamesResolvedPath) {
+  const auto ssd = write("missing.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"                                        // 7
+      "    <ssd:Elements>\n"                                                  // 8
+      "      <ssd:Component name=\"wing\" source=\"fmus/aero.fmu\"/>\n"       // 9
+      "    </ssd:Elements>\n"
+      "  </ssd:System>\n"
+      "</ssd:SystemStructureDescription>\n");
+  expectError(ssd, ssd, 9, {"'wing'", "FMU file not found", (dir_ / "fmus/aero.fmu").string()});
+}
+
+TEST_F(ScenarioTest, MissingParameterFile) {
+  const auto ssd = write("nossv.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"                                                 // 7
+      "    <ssd:Elements><ssd:Component name=\"m\" source=\"mass.fmu\">\n"             // 8
+      "      <ssd:ParameterBindings><ssd:ParameterBinding source=\"p.ssv\"/>\n"        // 9
+      "      </ssd:ParameterBindings></ssd:Component></ssd:Elements>\n"
+      "  </ssd:System>\n"
+      "</ssd:SystemStructureDescription>\n");
+  expectError(ssd, ssd, 9, {"parameter file not found", (dir_ / "p.ssv").string()});
+}
+
+TEST_F(ScenarioTest, UnknownComponentInConnection) {
+  const auto ssd = write("c.ssd", twoComponents(
+      "<ssd:Connection startElement=\"mass9\" startConnector=\"x\" endElement=\"spring\" endConnector=\"x1\"/>"));
+  expectError(ssd, ssd, 12, {"unknown component 'mass9'", "mass9.x -> spring.x1"});
+}
+
+TEST_F(ScenarioTest, UnknownVariableInConnection) {
+  const auto mv = massVars(), sv = springVars();
+  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
+  const auto ssd = write("v.ssd", twoComponents(
+      "<ssd:Connection startElement=\"mass1\" startConnector=\"position\" endElement=\"spring\" endConnector=\"x1\"/>"));
+  expectError(ssd, ssd, 12, {"mass1.position -> spring.x1", "component 'mass1' has no variable 'position'"}, &vars);
+}
+
+TEST_F(ScenarioTest, TypeMismatchInConnection) {
+  const auto mv = massVars(), sv = springVars();
+  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
+  const auto ssd = write("t.ssd", twoComponents(
+      "<ssd:Connection startElement=\"spring\" startConnector=\"F1\" endElement=\"mass1\" endConnector=\"F\"/>"
+      "<ssd:Connection startElement=\"mass1\" startConnector=\"x\" endElement=\"spring\" endConnector=\"n\"/>"));
+  expectError(ssd, ssd, 12, {"type mismatch", "mass1.x is Real", "spring.n is Integer"}, &vars);
+}
+
+TEST_F(ScenarioTest, ConnectionToANonInput) {
+  const auto mv = massVars(), sv = springVars();
+  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
+  const auto ssd = write("o.ssd", twoComponents(
+      "<ssd:Connection startElement=\"mass1\" startConnector=\"x\" endElement=\"spring\" endConnector=\"F1\"/>"));
+  expectError(ssd, ssd, 12, {"spring.F1 is an output, not an input"}, &vars);
+}
+
+TEST_F(ScenarioTest, InputConnectedTwice) {
+  const auto mv = massVars(), sv = springVars();
+  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
+  const auto ssd = write("d.ssd", twoComponents(
+      "<ssd:Connection startElement=\"spring\" startConnector=\"F1\" endElement=\"mass1\" endConnector=\"F\"/>\n"
+      "      <ssd:Connection startElement=\"spring\" startConnector=\"F2\" endElement=\"mass1\" endConnector=\"F\"/>"));
+  expectError(ssd, ssd, 13, {"input mass1.F is already connected at line 12"}, &vars);
+}
+
+TEST_F(ScenarioTest, ParameterBindingToUnknownVariable) {
+  const auto ssv = write("p.ssv",
+      "<?xml version=\"1.0\"?>\n"
+      "<ssv:ParameterSet version=\"1.0\" name=\"p\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\">\n"
+      "  <ssv:Parameters>\n"
+      "    <ssv:Parameter name=\"m\"><ssv:Real value=\"2\"/></ssv:Parameter>\n"
+      "    <ssv:Parameter name=\"mass\"><ssv:Real value=\"2\"/></ssv:Parameter>\n"  // 5
+      "  </ssv:Parameters>\n"
+      "</ssv:ParameterSet>\n");
+  const auto ssd = write("pb.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"
+      "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"
+      "      <ssd:ParameterBindings><ssd:ParameterBinding source=\"p.ssv\"/>\n"
+      "      </ssd:ParameterBindings></ssd:Component></ssd:Elements>\n"
+      "  </ssd:System>\n"
+      "</ssd:SystemStructureDescription>\n");
+  const auto mv = massVars();
+  ComponentVariables vars{{"mass1", &mv}};
+  expectError(ssd, ssv, 5, {"parameter binding 'mass'", "component 'mass1' has no variable 'mass'"}, &vars);
+}
+
+TEST_F(ScenarioTest, ParameterBindingTypeAndCausality) {
+  const auto ssd = write("pt.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"                                                              // 7
+      "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"                      // 8
+      "      <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>\n"                  // 9
+      "        <ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>\n"                     // 10
+      "          <ssv:Parameter name=\"n_sub\"><ssv:Real value=\"2.5\"/></ssv:Parameter>\n"         // 11
+      "        </ssv:Parameters></ssv:ParameterSet>\n"
+      "      </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n"
+      "    </ssd:Component></ssd:Elements>\n"
+      "  </ssd:System>\n"
+      "</ssd:SystemStructureDescription>\n");
+  const auto mv = massVars();
+  ComponentVariables vars{{"mass1", &mv}};
+  expectError(ssd, ssd, 11, {"mass1.n_sub", "ssv:Real", "Integer"}, &vars);
+
+  const auto ssd2 = write("pc.ssd", std::string(kHead) +
+      "  <ssd:System name=\"root\">\n"
+      "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"
+      "      <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>\n"
+      "        <ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>\n"
+      "          <ssv:Parameter name=\"x\"><ssv:Real value=\"2.5\"/></ssv:Parameter>\n"  // 11
+      "        </ssv:Parameters></ssv:ParameterSet>\n"
+      "      </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n"
+      "    </ssd:Component></ssd:Elements>\n"
+      "  </ssd:System>\n"
+      "</ssd:SystemStructureDescription>\n");
+  expectError(ssd2, ssd2, 11, {"mass1.x", "output", "only parameters and inputs"}, &vars);
+}
+
+TEST_F(ScenarioTest, MasterAnnotationErrors) {
+  auto withMaster = [&](const std::string& name, const std::string& master) {
+    return write(name, std::string(kHead) +
+        "  <ssd:System name=\"root\">\n"                                                   // 7
+        "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\"/></ssd:Elements>\n"  // 8
+        "  </ssd:System>\n"                                                                // 9
+        "  <ssd:DefaultExperiment stopTime=\"1\"><ssd:Annotations>\n"                      // 10
+        "    <ssc:Annotation type=\"org.flexflight.master\">\n"                            // 11
+        "      " + master + "\n"                                                           // 12
+        "    </ssc:Annotation></ssd:Annotations></ssd:DefaultExperiment>\n"
+        "</ssd:SystemStructureDescription>\n");
+  };
+  const auto a = withMaster("a.ssd", "<ff:Master stepsize=\"0.1\"/>");
+  expectError(a, a, 12, {"unknown attribute 'stepsize'"});
+  const auto b = withMaster("b.ssd", "<ff:Master algorithm=\"newton\"/>");
+  expectError(b, b, 12, {"algorithm=\"newton\"", "gauss-seidel or jacobi"});
+  const auto c = withMaster("c.ssd", "<ff:Master order=\"mass1,mass2\"/>");
+  expectError(c, c, 12, {"unknown component 'mass2'"});
+  const auto d = withMaster("d.ssd", "<ff:Master stepSize=\"-0.1\"/>");
+  expectError(d, d, 12, {"stepSize=-0.1 must be > 0"});
+  const auto e = withMaster("e.ssd", "<ff:Master outputs=\"mass1.x,mass1.speed\"/>");
+  const auto mv = massVars();
+  ComponentVariables vars{{"mass1", &mv}};
+  expectError(e, e, 12, {"mass1.speed", "no variable 'speed'"}, &vars);
+}
