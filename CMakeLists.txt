@@ -27,6 +27,8 @@ endif()
 
 add_subdirectory(fmi2)
 add_subdirectory(fmu_flight)
+add_subdirectory(fmu_structure)
+add_subdirectory(fmu_aero)
 add_subdirectory(master)
 if(FLEXFLIGHT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,0 +1,11 @@
+# Structural core: beams, modal analysis (Spectra shift-invert / dense Eigen), modal model file,
+# mode importers, modal dynamics with rigid-flexible coupling (ARKODE ERK, CVODE BDF), and the
+# monolithic rigid-flexible solver used as the tests' oracle. No FMI types.
+find_package(Spectra 1.0 REQUIRED)
+add_library(flexflight_structure_core STATIC
+  src/fe_model.cpp
+  src/modal_analysis.cpp)
+target_include_directories(flexflight_structure_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flexflight_structure_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE Spectra::Spectra)
