@@ -20,11 +20,13 @@ namespace {
 using detail::XmlDocPtr;
 using detail::attr;
 using detail::elementChildren;
-using detail::lineOf;
 using detail::nameIs;
 
 struct Reader {
   std::string file;
+  const detail::SourceLines& src;
+
+  int lineOf(const xmlNode* n) const { return src.startLine(n); }
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& what) const {
     throw Error(file + ":" + std::to_string(lineOf(n)) + ": " + what);
@@ -355,14 +357,13 @@ const ModelVariable* ModelDescription::byValueReference(VarType type, unsigned v
 }
 
 ModelDescription parseModelDescription(const std::string& path) {
-  XmlDocPtr doc = detail::readXmlFile(path);
-  Reader r{detail::baseName(path)};
-  return r.document(xmlDocGetRootElement(doc.get()));
+  return parseModelDescriptionString(detail::readTextFile(path), detail::baseName(path));
 }
 
 ModelDescription parseModelDescriptionString(const std::string& xml, const std::string& fileName) {
   XmlDocPtr doc = detail::readXmlMemory(xml, fileName);
-  Reader r{fileName};
+  const detail::SourceLines src(xml);
+  Reader r{fileName, src};
   return r.document(xmlDocGetRootElement(doc.get()));
 }
 

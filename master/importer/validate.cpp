@@ -51,19 +51,27 @@ std::string trimmed(std::string s) {
   return s;
 }
 
+struct Collector {
+  std::vector<Violation>* out;
+  const detail::SourceLines* src;  // nullptr: lines as libxml2 reports them
+};
+
 void collect(void* userData, xmlErrorPtr e) {
-  auto* out = static_cast<std::vector<Violation>*>(userData);
+  auto* c = static_cast<Collector*>(userData);
   if (!e || e->level == XML_ERR_WARNING) return;
   std::string subject;
-  if (e->node && static_cast<xmlNode*>(e->node)->type == XML_ELEMENT_NODE)
+  int line = e->line;
+  if (e->node && static_cast<xmlNode*>(e->node)->type == XML_ELEMENT_NODE) {
     subject = reinterpret_cast<const char*>(static_cast<xmlNode*>(e->node)->name);
+    if (c->src) line = c->src->startLine(line, subject.c_str());
+  }
   std::string what = trimmed(e->message ? e->message : "schema violation");
   // libxml2 starts its messages with "Element 'X': ..."; the subject already names the element.
   if (!subject.empty() && what.rfind("Element '" + subject + "'", 0) == 0) {
     what = what.substr(subject.size() + 10);
     if (what.rfind(": ", 0) == 0) what = what.substr(2);
   }
-  out->push_back({e->line, subject, what});
+  c->out->push_back({line, subject, what});
 }
 
 struct LoadedSchema {
@@ -75,7 +83,8 @@ LoadedSchema loadSchema(const std::string& schemaDir) {
   std::vector<Violation> problems;
   std::unique_ptr<xmlSchemaParserCtxt, SchemaParserCtxtDeleter> pctxt(xmlSchemaNewParserCtxt(xsd.c_str()));
   if (!pctxt) throw Error(xsd + ": cannot create a schema parser");
-  xmlSchemaSetParserStructuredErrors(pctxt.get(), collect, &problems);
+  Collector collector{&problems, nullptr};
+  xmlSchemaSetParserStructuredErrors(pctxt.get(), collect, &collector);
   LoadedSchema s{std::unique_ptr<xmlSchema, SchemaDeleter>(xmlSchemaParse(pctxt.get()))};
   if (!s.schema) {
     std::string why = problems.empty() ? "missing or unreadable" : problems.front().what;
@@ -85,12 +94,13 @@ LoadedSchema loadSchema(const std::string& schemaDir) {
   return s;
 }
 
-std::vector<Violation> validateDoc(xmlDoc* doc, const std::string& schemaDir) {
+std::vector<Violation> validateDoc(xmlDoc* doc, const detail::SourceLines& src, const std::string& schemaDir) {
   LoadedSchema s = loadSchema(schemaDir);
   std::vector<Violation> out;
   std::unique_ptr<xmlSchemaValidCtxt, SchemaValidCtxtDeleter> vctxt(xmlSchemaNewValidCtxt(s.schema.get()));
   if (!vctxt) throw Error("cannot create a schema validation context (out of memory)");
-  xmlSchemaSetValidStructuredErrors(vctxt.get(), collect, &out);
+  Collector collector{&out, &src};
+  xmlSchemaSetValidStructuredErrors(vctxt.get(), collect, &collector);
   int rc = xmlSchemaValidateDoc(vctxt.get(), doc);
   if (rc != 0 && out.empty()) out.push_back({0, "", "schema validation failed (libxml2 code " + std::to_string(rc) + ")"});
   return out;
@@ -120,14 +130,7 @@ Violation fromParseError(const Error& e) {
 }  // namespace
 
 std::vector<Violation> validateSchema(const std::string& xmlPath, const std::string& schemaDir) {
-  detail::XmlDocPtr doc;
-  try {
-    doc = detail::readXmlFile(xmlPath);
-  } catch (const Error& e) {
-    if (std::string(e.what()).find(": no such file") != std::string::npos) throw;
-    return {fromParseError(e)};
-  }
-  return validateDoc(doc.get(), schemaDir);
+  return validateSchemaString(detail::readTextFile(xmlPath), schemaDir);  // a missing file throws
 }
 
 std::vector<Violation> validateSchemaString(const std::string& xml, const std::string& schemaDir) {
@@ -137,7 +140,7 @@ std::vector<Violation> validateSchemaString(const std::string& xml, const std::s
   } catch (const Error& e) {
     return {fromParseError(e)};
   }
-  return validateDoc(doc.get(), schemaDir);
+  return validateDoc(doc.get(), detail::SourceLines(xml), schemaDir);
 }
 
 bool isCIdentifier(const std::string& s) {
@@ -462,11 +465,12 @@ class RuleChecker {
       const ModelVariable* withStart = nullptr;
       for (const auto* v : vars) {
         if (v->causality == Causality::parameter || v->causality == Causality::input) {
-          if (settable)
+          if (settable) {
             add(v->line, v->name, ref + " is shared with " + quoted(settable->name) + " (line " + std::to_string(settable->line) +
                                       "); two settable aliases (parameter/input) are not allowed: give it its own valueReference");
-          else
-            settable = v;
+            continue;  // its start value conflicts too; one message is enough
+          }
+          settable = v;
         }
         if (anyConst && !allConst && v->variability != Variability::constant) {
           add(v->line, v->name, ref + " aliases a constant; all aliases of a constant must be constant");
@@ -568,7 +572,7 @@ class RuleChecker {
         add(v.line, v.name, "state derivative (derivative=\"" + std::to_string(*v.derivative) + "\") not listed in ModelStructure/Derivatives");
       const bool approxOrCalc = v.initial == Initial::approx || v.initial == Initial::calculated;
       if ((v.causality == Causality::output && approxOrCalc) || v.causality == Causality::calculatedParameter ||
-          ((derivatives.count(v.index) || states_.count(v.index)) && approxOrCalc))
+          (((derivatives.count(v.index) && v.derivative) || states_.count(v.index)) && approxOrCalc))
         required.insert(v.index);
     }
     for (unsigned i : required)

@@ -25,6 +25,21 @@ XmlDocPtr readXmlMemory(const std::string& xml, const std::string& name);
 
 std::string baseName(const std::string& path);
 
+// The whole file as text; Error("<path>: no such file") if it cannot be read.
+std::string readTextFile(const std::string& path);
+
+// libxml2 records the line on which an element's start tag ends; messages should name the line
+// of its '<'. Searches back from that line for "<name".
+class SourceLines {
+ public:
+  explicit SourceLines(const std::string& text);
+  int startLine(int endLine, const char* elementName) const;
+  int startLine(const xmlNode* n) const;
+
+ private:
+  std::vector<std::string> lines_;
+};
+
 inline bool nameIs(const xmlNode* n, const char* name) {
   return n && xmlStrEqual(n->name, reinterpret_cast<const xmlChar*>(name));
 }
