@@ -23,9 +23,7 @@ const VariableDescription& need(const ComponentVariables& all, const std::string
   return *v;
 }
 
-}  // namespace
-
-const char* toString(VarType t) {
+const char* typeName(VarType t) {
   switch (t) {
     case VarType::Real: return "Real";
     case VarType::Integer: return "Integer";
@@ -35,7 +33,7 @@ const char* toString(VarType t) {
   return "?";
 }
 
-const char* toString(Causality c) {
+const char* causalityName(Causality c) {
   switch (c) {
     case Causality::parameter: return "parameter";
     case Causality::calculatedParameter: return "calculatedParameter";
@@ -47,6 +45,13 @@ const char* toString(Causality c) {
   return "?";
 }
 
+std::string article(Causality c) {
+  const std::string s = causalityName(c);
+  return (s[0] == 'i' || s[0] == 'o' ? "an " : "a ") + s;
+}
+
+}  // namespace
+
 const VariableDescription* findVariable(const std::vector<VariableDescription>& vars, const std::string& name) {
   for (const auto& v : vars)
     if (v.name == name) return &v;
@@ -57,23 +62,23 @@ void validateScenario(const Scenario& sc, const ComponentVariables& all) {
   for (const auto& c : sc.components) {
     for (const auto& d : c.connectors) {
       const auto& v = need(all, c.name, d.name, d.where, "connector '" + d.name + "': ");
-      const std::string kind = toString(v.causality);
+      const std::string kind = causalityName(v.causality);
       const bool kindOk = d.kind == kind || (d.kind == "inout" && (v.causality == Causality::input || v.causality == Causality::output));
       if (!kindOk)
         fail(d.where, "connector " + c.name + "." + d.name + " is declared kind=\"" + d.kind + "\" but the FMU declares it " + kind);
       if (d.type && *d.type != v.type)
-        fail(d.where, "connector " + c.name + "." + d.name + " is declared " + toString(*d.type) + " but the FMU declares it " +
-                          toString(v.type));
+        fail(d.where, "connector " + c.name + "." + d.name + " is declared " + typeName(*d.type) + " but the FMU declares it " +
+                          typeName(v.type));
     }
     for (const auto& p : c.parameters) {
       const auto& v = need(all, c.name, p.variable, p.where, "parameter binding '" + p.variable + "': ");
       const std::string ref = c.name + "." + p.variable;
       if (v.causality != Causality::parameter && v.causality != Causality::input)
-        fail(p.where, "parameter binding " + ref + ": the variable is an " + std::string(toString(v.causality)) +
+        fail(p.where, "parameter binding " + ref + ": the variable is " + article(v.causality) +
                           "; only parameters and inputs can be set");
       if (v.variability == Variability::constant) fail(p.where, "parameter binding " + ref + ": the variable is a constant");
       if (v.type != p.type)
-        fail(p.where, "parameter binding " + ref + ": value is ssv:" + toString(p.type) + " but the variable is " + toString(v.type));
+        fail(p.where, "parameter binding " + ref + ": value is ssv:" + typeName(p.type) + " but the variable is " + typeName(v.type));
     }
   }
 
@@ -84,14 +89,14 @@ void validateScenario(const Scenario& sc, const ComponentVariables& all) {
     const auto& to = need(all, k.endElement, k.endConnector, k.where, ctx);
     if (from.causality != Causality::output && from.causality != Causality::calculatedParameter &&
         from.causality != Causality::parameter)
-      fail(k.where, ctx + k.startElement + "." + k.startConnector + " is an " + toString(from.causality) +
+      fail(k.where, ctx + k.startElement + "." + k.startConnector + " is " + article(from.causality) +
                         ", a connection must start at an output");
     if (to.causality != Causality::input)
-      fail(k.where, ctx + k.endElement + "." + k.endConnector + " is an " + toString(to.causality) +
+      fail(k.where, ctx + k.endElement + "." + k.endConnector + " is " + article(to.causality) +
                         ", not an input; a connection must end at an input");
     if (from.type != to.type)
-      fail(k.where, ctx + "type mismatch: " + k.startElement + "." + k.startConnector + " is " + toString(from.type) + ", " +
-                        k.endElement + "." + k.endConnector + " is " + toString(to.type));
+      fail(k.where, ctx + "type mismatch: " + k.startElement + "." + k.startConnector + " is " + typeName(from.type) + ", " +
+                        k.endElement + "." + k.endConnector + " is " + typeName(to.type));
     const std::string dst = k.endElement + "." + k.endConnector;
     auto [it, fresh] = inputSource.emplace(dst, &k);
     if (!fresh) fail(k.where, ctx + "input " + dst + " is already connected at line " + std::to_string(it->second->where.line));

@@ -109,7 +109,4 @@ void validateScenario(const Scenario& scenario, const ComponentVariables& variab
 // Variable lookup by name in a model description's list (nullptr if absent).
 const VariableDescription* findVariable(const std::vector<VariableDescription>& vars, const std::string& name);
 
-const char* toString(VarType t);
-const char* toString(Causality c);
-
 }  // namespace flexflight::master

@@ -1,0 +1,165 @@
+// flexflight: the bundled co-simulation master's command line.
+//   flexflight run SCENARIO.ssd [--out DIR] [--stop-time T] [--step H] [--algorithm A] [--fmu-dir DIR] [--no-plot]
+//   flexflight info FMU
+//   flexflight check FMU
+// Exit codes: 0 success, 1 error in the scenario/FMU/run, 2 usage error.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "flexflight/master/run.hpp"
+#if __has_include("flexflight/master/commands.hpp")
+#include "flexflight/master/commands.hpp"
+#define FLEXFLIGHT_HAVE_COMMANDS 1
+#endif
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: flexflight <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENARIO.ssd   run an SSP 1.0 scenario, write DIR/results.csv (and results.png)\n"
+    "  info FMU           list an FMU's variables and capabilities\n"
+    "  check FMU          validate an FMU (schema, rules, load, instantiate, one step)\n"
+    "\n"
+    "`flexflight <command> --help` describes each command; docs/scenarios.md the scenario format.\n";
+
+constexpr const char* kRunUsage =
+    "usage: flexflight run SCENARIO.ssd [options]\n"
+    "\n"
+    "Runs the co-simulation described by SCENARIO.ssd (SSP 1.0; master settings in the\n"
+    "org.flexflight.master annotation, see docs/scenarios.md). Command-line values override it.\n"
+    "\n"
+    "options:\n"
+    "  --out DIR          output directory (default ./flexflight-out): results.csv, results.png\n"
+    "  --stop-time T      stop time in s (default: the scenario's DefaultExperiment stopTime)\n"
+    "  --step H           macro step size in s (default: the scenario's stepSize)\n"
+    "  --algorithm A      gauss-seidel | jacobi (default: the scenario's, else gauss-seidel)\n"
+    "  --fmu-dir DIR      where to look for an FMU that is not found relative to the .ssd\n"
+    "                     (default: the build's fmus/ directory)\n"
+    "  --no-plot          do not write results.png\n"
+    "  -h, --help         this text\n"
+    "\n"
+    "Exit status: 0 success; 1 scenario or runtime error (the rows computed so far stay in\n"
+    "results.csv); 2 usage error.\n";
+
+constexpr const char* kInfoUsage =
+    "usage: flexflight info FMU\n"
+    "\n"
+    "Prints the FMU's model description: identification, capabilities, default experiment and\n"
+    "every variable (name, value reference, type, causality, variability, start, unit).\n";
+
+constexpr const char* kCheckUsage =
+    "usage: flexflight check FMU\n"
+    "\n"
+    "Checks an FMU: modelDescription.xml against the FMI 2.0 schema and the standard's prose\n"
+    "rules, loads the binary, instantiates, initializes and takes one step.\n"
+    "Exit status 0 only if every check passes; 1 otherwise; 2 usage error.\n";
+
+int usageError(const std::string& msg, const char* usage) {
+  std::cerr << "flexflight: " << msg << "\n\n" << usage;
+  return 2;
+}
+
+bool isHelp(const std::string& a) { return a == "-h" || a == "--help"; }
+
+bool parseSeconds(const std::string& s, double& v) {
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0' && errno == 0 && std::isfinite(v);
+}
+
+int runCommand(const std::vector<std::string>& args) {
+  flexflight::master::RunOptions opt;
+  bool haveScenario = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (isHelp(a)) {
+      std::cout << kRunUsage;
+      return 0;
+    }
+    auto value = [&](std::string& v) {
+      if (i + 1 >= args.size()) return false;
+      v = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--out") {
+      if (!value(v)) return usageError("--out needs a directory", kRunUsage);
+      opt.outDir = v;
+    } else if (a == "--stop-time" || a == "--step") {
+      double t = 0;
+      if (!value(v)) return usageError(a + " needs a value in seconds", kRunUsage);
+      if (!parseSeconds(v, t) || t <= 0) return usageError(a + " " + v + ": expected a positive number of seconds", kRunUsage);
+      (a == "--step" ? opt.step : opt.stopTime) = t;
+    } else if (a == "--algorithm") {
+      if (!value(v)) return usageError("--algorithm needs gauss-seidel or jacobi", kRunUsage);
+      if (v != "gauss-seidel" && v != "jacobi")
+        return usageError("--algorithm " + v + ": unknown (use gauss-seidel or jacobi)", kRunUsage);
+      opt.algorithm = v;
+    } else if (a == "--fmu-dir") {
+      if (!value(v)) return usageError("--fmu-dir needs a directory", kRunUsage);
+      opt.fmuDir = v;
+    } else if (a == "--no-plot") {
+      opt.plot = false;
+    } else if (a.size() > 1 && a[0] == '-') {
+      return usageError("run: unknown option '" + a + "'", kRunUsage);
+    } else if (haveScenario) {
+      return usageError("run: more than one scenario given ('" + opt.scenario.string() + "' and '" + a + "')", kRunUsage);
+    } else {
+      opt.scenario = a;
+      haveScenario = true;
+    }
+  }
+  if (!haveScenario) return usageError("run: no scenario given", kRunUsage);
+  return flexflight::master::runScenario(opt, std::cout, std::cerr);
+}
+
+int fmuCommand(const std::string& cmd, const std::vector<std::string>& args, const char* usage) {
+  std::string fmu;
+  for (const auto& a : args) {
+    if (isHelp(a)) {
+      std::cout << usage;
+      return 0;
+    }
+    if (a.size() > 1 && a[0] == '-') return usageError(cmd + ": unknown option '" + a + "'", usage);
+    if (!fmu.empty()) return usageError(cmd + ": more than one FMU given", usage);
+    fmu = a;
+  }
+  if (fmu.empty()) return usageError(cmd + ": no FMU given", usage);
+#ifdef FLEXFLIGHT_HAVE_COMMANDS
+  return cmd == "info" ? flexflight::master::runInfo(fmu, std::cout, std::cerr)
+                       : flexflight::master::runCheck(fmu, std::cout, std::cerr);
+#else
+  std::cerr << "flexflight " << cmd << ": not available in this build (importer commands missing)\n";
+  return 1;
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return usageError("no command given", kUsage);
+  const std::string cmd = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (isHelp(cmd)) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cmd == "--version") {
+    std::cout << "flexflight " << FLEXFLIGHT_VERSION << "\n";
+    return 0;
+  }
+  if (cmd == "run") return runCommand(rest);
+  if (cmd == "info") return fmuCommand(cmd, rest, kInfoUsage);
+  if (cmd == "check") return fmuCommand(cmd, rest, kCheckUsage);
+  if (cmd[0] == '-') return usageError("unknown option '" + cmd + "'", kUsage);
+  return usageError("unknown command '" + cmd + "'", kUsage);
+}

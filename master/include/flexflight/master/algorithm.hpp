@@ -1,0 +1,107 @@
+// Fixed-step co-simulation algorithms of the bundled master (Gauss-Seidel, Jacobi).
+//
+// Time is counted in integer ticks of 1 ns (as libcosim does): t_n = t_0 + n h holds exactly, so
+// output instants and the stop time never drift. Algorithms see only the abstract Slave.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flexflight/master/slave.hpp"
+
+namespace flexflight::master {
+
+using Ticks = std::int64_t;
+inline constexpr Ticks kTicksPerSecond = 1'000'000'000;
+
+// Seconds -> ticks; throws Error if the value is not (to 1e-6 of a tick) a multiple of 1 ns.
+Ticks toTicks(double seconds, const std::string& what);
+inline double toSeconds(Ticks t) { return static_cast<double>(t) / static_cast<double>(kTicksPerSecond); }
+
+// A connection resolved to value references: output of slave `from` -> input of slave `to`.
+struct Coupling {
+  std::size_t from = 0, to = 0;
+  unsigned fromVr = 0, toVr = 0;
+  VarType type = VarType::Real;
+  std::string label;  // "a.x -> b.F", for messages
+};
+
+// A start value to set before initialization (from the scenario's parameter bindings).
+struct StartValue {
+  std::size_t slave = 0;
+  unsigned vr = 0;
+  VarType type = VarType::Real;
+  std::string value;
+  std::string label;  // "comp.var (file:line)"
+};
+
+// The coupled system: slaves in execution order plus their couplings. It does not own the slaves.
+class System {
+ public:
+  System(std::vector<Slave*> slavesInOrder, std::vector<Coupling> couplings);
+
+  std::size_t size() const { return slaves_.size(); }
+  Slave& slave(std::size_t i) const { return *slaves_[i]; }
+  const std::vector<Coupling>& couplings() const { return couplings_; }
+
+  // Sets the inputs of slave i from the current outputs of the slaves feeding it.
+  // Returns true if any input value changed.
+  bool transferInputsOf(std::size_t i);
+  // Transfers into every slave in order, repeated until nothing changes (at most maxPasses):
+  // settles chains of direct-feedthrough slaves.
+  void settle(int maxPasses);
+
+  // Sets start values, setupExperiment, enterInitialization, propagates connected values
+  // (settle), exitInitialization. Errors name the slave and the call.
+  void initialize(const std::vector<StartValue>& starts, Ticks tStart, std::optional<Ticks> tStop);
+  void terminate();
+
+  // slave.doStep with error context: Error if the slave throws or discards the step, naming the
+  // component, the time and fmi2DoStep.
+  void doStep(std::size_t i, Ticks t, Ticks h);
+
+ private:
+  struct Inputs {  // couplings into one slave, batched by type
+    std::vector<const Coupling*> real, integer, boolean, string;
+    std::vector<double> lastReal;
+    std::vector<int> lastInteger;
+    std::vector<bool> lastBoolean;
+    std::vector<std::string> lastString;
+    bool first = true;
+  };
+  std::vector<Slave*> slaves_;
+  std::vector<Coupling> couplings_;
+  std::vector<Inputs> inputs_;
+};
+
+class CouplingAlgorithm {
+ public:
+  virtual ~CouplingAlgorithm() = default;
+  virtual const char* name() const = 0;
+  // Advances every slave from t to t + h. On return all inputs hold values consistent with t + h
+  // as far as the algorithm defines them.
+  virtual void step(System& system, Ticks t, Ticks h) = 0;
+};
+
+// Each slave, in order, takes the newest outputs of those before it (and the t_n outputs of
+// those after it), then steps.
+class GaussSeidel final : public CouplingAlgorithm {
+ public:
+  const char* name() const override { return "gauss-seidel"; }
+  void step(System& system, Ticks t, Ticks h) override;
+};
+
+// Every slave steps with inputs from t_n; afterwards the t_{n+1} outputs are transferred (settled).
+class Jacobi final : public CouplingAlgorithm {
+ public:
+  const char* name() const override { return "jacobi"; }
+  void step(System& system, Ticks t, Ticks h) override;
+};
+
+// "gauss-seidel" | "jacobi"; throws Error listing the choices otherwise.
+std::unique_ptr<CouplingAlgorithm> makeAlgorithm(const std::string& name);
+
+}  // namespace flexflight::master

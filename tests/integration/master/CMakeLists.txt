@@ -1,0 +1,11 @@
+# The bundled master end to end: coupling algorithms on in-process slaves, the two-FMU coupled
+# oscillator against its analytic solution, a failing FMU through the flexflight binary, and
+# (when the flight FMU exists) flight-through-master == flight core run directly.
+add_executable(master_integration_tests algorithm_test.cpp master_test.cpp)
+target_link_libraries(master_integration_tests PRIVATE flexflight_run GTest::gtest_main)
+target_compile_definitions(master_integration_tests PRIVATE
+  FLEXFLIGHT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  FLEXFLIGHT_TEST_FMU_DIR="${FLEXFLIGHT_TEST_FMU_DIR}"
+  FLEXFLIGHT_BINARY="$<TARGET_FILE:flexflight>")
+add_dependencies(master_integration_tests flexflight mass_package spring_package faulty_package)
+gtest_discover_tests(master_integration_tests DISCOVERY_TIMEOUT 30)
