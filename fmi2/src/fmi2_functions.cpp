@@ -298,9 +298,10 @@ fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi
   for (size_t i = 0; i < nvr; ++i) {
     void* p = b[vr[i]].ptr;
     if constexpr (std::is_same_v<T, fmi2Real>) *static_cast<double*>(p) = value[i];
-    if constexpr (std::is_same_v<T, fmi2Integer>) *static_cast<int*>(p) = value[i];
-    if constexpr (std::is_same_v<T, fmi2Boolean>) *static_cast<bool*>(p) = value[i] != fmi2False;
-    if constexpr (std::is_same_v<T, fmi2String>) *static_cast<std::string*>(p) = value[i];
+    else if constexpr (std::is_same_v<T, fmi2String>) *static_cast<std::string*>(p) = value[i];
+    // fmi2Integer and fmi2Boolean are both int: the variable's type decides the storage.
+    else if (type == ff::Type::Boolean) *static_cast<bool*>(p) = value[i] != fmi2False;
+    else *static_cast<int*>(p) = value[i];
   }
   if (nvr > 0) inst->dirty = true;
   return fmi2OK;
@@ -342,9 +343,10 @@ fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi
     }
     const void* p = b[vr[i]].ptr;
     if constexpr (std::is_same_v<T, fmi2Real>) value[i] = *static_cast<const double*>(p);
-    if constexpr (std::is_same_v<T, fmi2Integer>) value[i] = *static_cast<const int*>(p);
-    if constexpr (std::is_same_v<T, fmi2Boolean>) value[i] = *static_cast<const bool*>(p) ? fmi2True : fmi2False;
-    if constexpr (std::is_same_v<T, fmi2String>) value[i] = static_cast<const std::string*>(p)->c_str();
+    else if constexpr (std::is_same_v<T, fmi2String>) value[i] = static_cast<const std::string*>(p)->c_str();
+    // fmi2Integer and fmi2Boolean are both int: the variable's type decides the storage.
+    else if (type == ff::Type::Boolean) value[i] = *static_cast<const bool*>(p) ? fmi2True : fmi2False;
+    else value[i] = *static_cast<const int*>(p);
   }
   return fmi2OK;
 }
