@@ -1,0 +1,10 @@
+# Flight-mechanics core: 6-DOF rigid body in quasi-coordinates, ISA atmosphere, ARKODE ERK
+# integration. No FMI types (the FMU glue is in ../fmu).
+add_library(flexflight_flight_core STATIC
+  src/atmosphere.cpp
+  src/integrator.cpp
+  src/flight_core.cpp)
+target_include_directories(flexflight_flight_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flexflight_flight_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::arkode_static SUNDIALS::nvecserial_static)
