@@ -1,0 +1,16 @@
+# Finite-volume Euler solver on unstructured (moving-ready) grids: vertex-centred median dual.
+add_library(flexflight_aero_core STATIC
+  src/topology.cpp
+  src/gmsh_reader.cpp
+  src/mesh_check.cpp
+  src/dual_mesh.cpp
+  src/flux.cpp
+  src/solver.cpp
+  src/lusgs.cpp
+  src/loads.cpp
+  src/output.cpp)
+target_include_directories(flexflight_aero_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(flexflight_aero_core PUBLIC cxx_std_17)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(flexflight_aero_core PUBLIC OpenMP::OpenMP_CXX)
+endif()

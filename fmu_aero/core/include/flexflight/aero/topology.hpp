@@ -1,0 +1,23 @@
+#pragma once
+// Reference topology of the cell shapes in Gmsh node ordering: faces listed with outward
+// orientation (counter-clockwise seen from outside), edges derived from the faces.
+#include "flexflight/aero/mesh.hpp"
+
+namespace flexflight::aero {
+
+struct CellTopology {
+  int n_nodes = 0;
+  int n_faces = 0;
+  int face_size[6] = {};
+  int face[6][4] = {};
+  int n_edges = 0;
+  int edge[12][2] = {};
+  /// Local edge index and direction (+1 if face traverses edge[e][0]->edge[e][1]) for each
+  /// consecutive node pair (face[f][k], face[f][k+1]).
+  int face_edge[6][4] = {};
+  int face_edge_sign[6][4] = {};
+};
+
+const CellTopology& topology(CellType t);
+
+}  // namespace flexflight::aero

@@ -1,0 +1,313 @@
+// Median-dual construction: edges, orderings, colouring and metrics.
+#include "flexflight/aero/dual_mesh.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <unordered_map>
+
+#include "flexflight/aero/topology.hpp"
+
+namespace flexflight::aero {
+namespace {
+
+// Unique node pairs of all cell edges, CSR by the lower node.
+std::vector<std::vector<int>> nodeGraph(const Mesh& m) {
+  std::vector<std::vector<int>> g(m.nNodes());
+  for (int c = 0; c < m.nCells(); ++c) {
+    const CellTopology& t = topology(m.cell_type[c]);
+    const int* cn = &m.cell_nodes[m.cell_ptr[c]];
+    for (int e = 0; e < t.n_edges; ++e) {
+      const int a = cn[t.edge[e][0]], b = cn[t.edge[e][1]];
+      g[a].push_back(b);
+      g[b].push_back(a);
+    }
+  }
+  for (auto& l : g) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  return g;
+}
+
+// Reverse Cuthill-McKee order (order[k] = old node), component by component.
+std::vector<int> rcm(const std::vector<std::vector<int>>& g) {
+  const int n = static_cast<int>(g.size());
+  std::vector<int> order;
+  order.reserve(n);
+  std::vector<char> seen(n, 0);
+  auto bfs = [&](int start, std::vector<int>& out) {
+    out.clear();
+    std::vector<char> mark(n, 0);
+    out.push_back(start);
+    mark[start] = 1;
+    for (std::size_t h = 0; h < out.size(); ++h) {
+      std::vector<int> nb;
+      for (int j : g[out[h]])
+        if (!mark[j] && !seen[j]) nb.push_back(j);
+      std::sort(nb.begin(), nb.end(), [&](int a, int b) {
+        return g[a].size() != g[b].size() ? g[a].size() < g[b].size() : a < b;
+      });
+      for (int j : nb) {
+        mark[j] = 1;
+        out.push_back(j);
+      }
+    }
+  };
+  std::vector<int> comp;
+  for (int s = 0; s < n; ++s) {
+    if (seen[s]) continue;
+    // Pseudo-peripheral start: the last node reached by a BFS from s, lowest degree wins.
+    bfs(s, comp);
+    int start = comp.back();
+    bfs(start, comp);
+    for (int v : comp) seen[v] = 1;
+    order.insert(order.end(), comp.begin(), comp.end());
+  }
+  std::reverse(order.begin(), order.end());
+  return order;
+}
+
+Vec3 at(const std::vector<double>& x, int i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
+
+}  // namespace
+
+DualMesh buildDualMesh(Mesh& mesh, const DualOptions& opt) {
+  const int n = mesh.nNodes();
+  if (opt.renumber) {
+    auto g = nodeGraph(mesh);
+    const std::vector<int> order = rcm(g);
+    std::vector<int> rank(n);
+    for (int k = 0; k < n; ++k) rank[order[k]] = k;
+    // Levels: 1 + highest level of the neighbours earlier in RCM order.
+    std::vector<int> level(n, 0);
+    for (int k = 0; k < n; ++k) {
+      const int i = order[k];
+      int l = 0;
+      for (int j : g[i])
+        if (rank[j] < k) l = std::max(l, level[j] + 1);
+      level[i] = l;
+    }
+    std::vector<int> by_level(order);
+    std::stable_sort(by_level.begin(), by_level.end(),
+                     [&](int a, int b) { return level[a] < level[b]; });
+    std::vector<int> new_of_old(n);
+    for (int k = 0; k < n; ++k) new_of_old[by_level[k]] = k;
+    mesh.renumberNodes(new_of_old);
+  }
+  auto g = nodeGraph(mesh);
+
+  DualMesh d;
+  d.n_nodes = n;
+  // Levels in the final numbering (levels are contiguous by construction when renumbered;
+  // without renumbering every node is its own level, i.e. the sequential sweep).
+  {
+    std::vector<int> level(n, 0);
+    for (int i = 0; i < n; ++i)
+      for (int j : g[i])
+        if (j < i) level[i] = std::max(level[i], level[j] + 1);
+    bool contiguous = true;
+    for (int i = 1; i < n; ++i)
+      if (level[i] < level[i - 1]) contiguous = false;
+    d.level_ptr.push_back(0);
+    if (contiguous) {
+      for (int i = 1; i < n; ++i)
+        if (level[i] != level[i - 1]) d.level_ptr.push_back(i);
+    } else {
+      for (int i = 1; i < n; ++i) d.level_ptr.push_back(i);
+    }
+    d.level_ptr.push_back(n);
+  }
+
+  // Edges sorted by (i, j), grouped, groups coloured greedily.
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i < n; ++i)
+    for (int j : g[i])
+      if (j > i) edges.emplace_back(i, j);
+  const int ne = static_cast<int>(edges.size());
+  const int gs = std::max(1, opt.edge_group_size);
+  const int n_groups = (ne + gs - 1) / gs;
+  std::vector<int> group_colour(n_groups);
+  int n_colours = 0;
+  {
+    int words = 2;
+    for (;;) {
+      std::vector<std::uint64_t> used(static_cast<std::size_t>(n) * words, 0);
+      bool ok = true;
+      n_colours = 0;
+      for (int gi = 0; gi < n_groups && ok; ++gi) {
+        std::vector<std::uint64_t> mask(words, 0);
+        const int e0 = gi * gs, e1 = std::min(ne, e0 + gs);
+        for (int e = e0; e < e1; ++e)
+          for (int v : {edges[e].first, edges[e].second})
+            for (int w = 0; w < words; ++w) mask[w] |= used[static_cast<std::size_t>(v) * words + w];
+        int c = -1;
+        for (int w = 0; w < words && c < 0; ++w)
+          if (~mask[w]) c = 64 * w + __builtin_ctzll(~mask[w]);
+        if (c < 0) {
+          ok = false;
+          break;
+        }
+        group_colour[gi] = c;
+        n_colours = std::max(n_colours, c + 1);
+        for (int e = e0; e < e1; ++e)
+          for (int v : {edges[e].first, edges[e].second})
+            used[static_cast<std::size_t>(v) * words + c / 64] |= 1ull << (c % 64);
+      }
+      if (ok) break;
+      words *= 2;
+    }
+  }
+  d.n_edges = ne;
+  d.edge_i.reserve(ne);
+  d.edge_j.reserve(ne);
+  d.group_ptr.push_back(0);
+  d.colour_ptr.push_back(0);
+  for (int c = 0; c < n_colours; ++c) {
+    for (int gi = 0; gi < n_groups; ++gi) {
+      if (group_colour[gi] != c) continue;
+      const int e0 = gi * gs, e1 = std::min(ne, e0 + gs);
+      for (int e = e0; e < e1; ++e) {
+        d.edge_i.push_back(edges[e].first);
+        d.edge_j.push_back(edges[e].second);
+      }
+      d.group_ptr.push_back(static_cast<int>(d.edge_i.size()));
+    }
+    d.colour_ptr.push_back(static_cast<int>(d.group_ptr.size()) - 1);
+  }
+
+  // Adjacency with edge indices.
+  std::unordered_map<std::uint64_t, int> edge_of;
+  edge_of.reserve(ne * 2);
+  auto key = [](int a, int b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+  };
+  for (int e = 0; e < ne; ++e) edge_of[key(d.edge_i[e], d.edge_j[e])] = e;
+  d.adj_ptr.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) d.adj_ptr[i + 1] = d.adj_ptr[i] + static_cast<int>(g[i].size());
+  d.adj_node.resize(d.adj_ptr[n]);
+  d.adj_edge.resize(d.adj_ptr[n]);
+  for (int i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < g[i].size(); ++k) {
+      d.adj_node[d.adj_ptr[i] + k] = g[i][k];
+      d.adj_edge[d.adj_ptr[i] + k] = edge_of[key(i, g[i][k])];
+    }
+  d.cell_edge_ptr.assign(mesh.nCells() + 1, 0);
+  for (int c = 0; c < mesh.nCells(); ++c) {
+    const CellTopology& t = topology(mesh.cell_type[c]);
+    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
+    for (int e = 0; e < t.n_edges; ++e) d.cell_edge.push_back(edge_of[key(cn[t.edge[e][0]], cn[t.edge[e][1]])]);
+    d.cell_edge_ptr[c + 1] = static_cast<int>(d.cell_edge.size());
+  }
+
+  // Boundary vertices, one per (node, marker), sorted by node.
+  std::vector<std::pair<int, int>> bv;
+  for (int b = 0; b < mesh.nFaces(); ++b)
+    for (int k = mesh.face_ptr[b]; k < mesh.face_ptr[b + 1]; ++k)
+      bv.emplace_back(mesh.face_nodes[k], mesh.face_marker[b]);
+  std::sort(bv.begin(), bv.end());
+  bv.erase(std::unique(bv.begin(), bv.end()), bv.end());
+  d.n_bvert = static_cast<int>(bv.size());
+  for (const auto& [node, marker] : bv) {
+    d.bv_node.push_back(node);
+    d.bv_marker.push_back(marker);
+  }
+  d.bv_group_ptr.push_back(0);
+  for (int k = 1; k < d.n_bvert; ++k)
+    if (d.bv_node[k] != d.bv_node[k - 1]) d.bv_group_ptr.push_back(k);
+  d.bv_group_ptr.push_back(d.n_bvert);
+  d.face_bv.resize(mesh.face_nodes.size());
+  for (int b = 0; b < mesh.nFaces(); ++b)
+    for (int k = mesh.face_ptr[b]; k < mesh.face_ptr[b + 1]; ++k)
+      d.face_bv[k] = static_cast<int>(
+          std::lower_bound(bv.begin(), bv.end(), std::make_pair(mesh.face_nodes[k], mesh.face_marker[b])) -
+          bv.begin());
+
+  d.vg_n.assign(ne, 0.0);
+  d.bv_vg_n.assign(d.n_bvert, 0.0);
+  std::vector<double> x(3 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) x[3 * i + k] = mesh.x[i][k];
+  computeMetrics(mesh, x, d);
+  return d;
+}
+
+void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& d) {
+  const int n = d.n_nodes;
+  if (static_cast<int>(x.size()) != 3 * n)
+    throw MeshError("computeMetrics: " + std::to_string(x.size()) + " coordinates for " +
+                    std::to_string(n) + " nodes (need 3 per node)");
+  d.xyz = x;
+  d.S.assign(3 * static_cast<std::size_t>(d.n_edges), 0.0);
+  d.volume.assign(n, 0.0);
+  d.bv_S.assign(3 * static_cast<std::size_t>(d.n_bvert), 0.0);
+  d.face_node_S.assign(3 * mesh.face_nodes.size(), 0.0);
+
+  for (int c = 0; c < mesh.nCells(); ++c) {
+    const CellTopology& t = topology(mesh.cell_type[c]);
+    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
+    const int* ce_map = &d.cell_edge[d.cell_edge_ptr[c]];
+    Vec3 ce{0, 0, 0};
+    for (int k = 0; k < t.n_nodes; ++k)
+      for (int a = 0; a < 3; ++a) ce[a] += x[3 * cn[k] + a];
+    for (int a = 0; a < 3; ++a) ce[a] /= t.n_nodes;
+    for (int f = 0; f < t.n_faces; ++f) {
+      const int fs = t.face_size[f];
+      Vec3 cf{0, 0, 0};
+      for (int k = 0; k < fs; ++k)
+        for (int a = 0; a < 3; ++a) cf[a] += x[3 * cn[t.face[f][k]] + a];
+      for (int a = 0; a < 3; ++a) cf[a] /= fs;
+      for (int k = 0; k < fs; ++k) {
+        const int p = cn[t.face[f][k]], q = cn[t.face[f][(k + 1) % fs]];
+        const Vec3 xp = at(x, p), xq = at(x, q);
+        const Vec3 m{0.5 * (xp[0] + xq[0]), 0.5 * (xp[1] + xq[1]), 0.5 * (xp[2] + xq[2])};
+        const Vec3 a{ce[0] - m[0], ce[1] - m[1], ce[2] - m[2]};
+        const Vec3 b{cf[0] - m[0], cf[1] - m[1], cf[2] - m[2]};
+        // Triangle (m, c_face, c_cell): area vector pointing from p to q.
+        const Vec3 s{0.5 * (a[1] * b[2] - a[2] * b[1]), 0.5 * (a[2] * b[0] - a[0] * b[2]),
+                     0.5 * (a[0] * b[1] - a[1] * b[0])};
+        const int e = ce_map[t.face_edge[f][k]];
+        const double sign = d.edge_i[e] == p ? 1.0 : -1.0;
+        for (int r = 0; r < 3; ++r) d.S[3 * e + r] += sign * s[r];
+        // Dual volume by the divergence theorem about each node (flat triangles through the
+        // node contribute nothing): V_p += (t - x_p).S/3.
+        const Vec3 tc{(m[0] + cf[0] + ce[0]) / 3, (m[1] + cf[1] + ce[1]) / 3, (m[2] + cf[2] + ce[2]) / 3};
+        d.volume[p] += ((tc[0] - xp[0]) * s[0] + (tc[1] - xp[1]) * s[1] + (tc[2] - xp[2]) * s[2]) / 3;
+        d.volume[q] -= ((tc[0] - xq[0]) * s[0] + (tc[1] - xq[1]) * s[1] + (tc[2] - xq[2]) * s[2]) / 3;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (!(d.volume[i] > 0))
+      throw MeshError(mesh.source + ": node " + std::to_string(mesh.node_tag[i]) +
+                      " has non-positive dual volume " + std::to_string(d.volume[i]) + " (tangled cells)");
+
+  // Boundary: each face node gets the quadrilateral (node, edge midpoints, face centroid).
+  for (int b = 0; b < mesh.nFaces(); ++b) {
+    const int k0 = mesh.face_ptr[b], fs = mesh.face_ptr[b + 1] - k0;
+    Vec3 cf{0, 0, 0};
+    for (int k = 0; k < fs; ++k)
+      for (int a = 0; a < 3; ++a) cf[a] += x[3 * mesh.face_nodes[k0 + k] + a];
+    for (int a = 0; a < 3; ++a) cf[a] /= fs;
+    for (int k = 0; k < fs; ++k) {
+      const int kq = (k + 1) % fs;
+      const Vec3 xp = at(x, mesh.face_nodes[k0 + k]), xq = at(x, mesh.face_nodes[k0 + kq]);
+      const Vec3 m{0.5 * (xp[0] + xq[0]), 0.5 * (xp[1] + xq[1]), 0.5 * (xp[2] + xq[2])};
+      auto tri = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+        const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        return Vec3{0.5 * (u[1] * v[2] - u[2] * v[1]), 0.5 * (u[2] * v[0] - u[0] * v[2]),
+                    0.5 * (u[0] * v[1] - u[1] * v[0])};
+      };
+      const Vec3 sp = tri(xp, m, cf), sq = tri(m, xq, cf);
+      for (int r = 0; r < 3; ++r) {
+        d.face_node_S[3 * (k0 + k) + r] += sp[r];
+        d.face_node_S[3 * (k0 + kq) + r] += sq[r];
+      }
+    }
+    for (int k = 0; k < fs; ++k)
+      for (int r = 0; r < 3; ++r) d.bv_S[3 * d.face_bv[k0 + k] + r] += d.face_node_S[3 * (k0 + k) + r];
+  }
+}
+
+}  // namespace flexflight::aero

@@ -1,0 +1,56 @@
+# Unit and verification tests of the aero core. Meshes are generated from the .geo scripts in
+# geo/ with the gmsh CLI at build time (ASCII and binary MSH 4.1).
+find_program(GMSH_EXECUTABLE gmsh)
+if(NOT GMSH_EXECUTABLE)
+  message(WARNING "gmsh not found: aero tests that need meshes are not built")
+  return()
+endif()
+set(AERO_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshes)
+set(AERO_GEO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/geo)
+file(MAKE_DIRECTORY ${AERO_MESH_DIR})
+set(aero_meshes "")
+# aero_mesh(<output name> <geo> [binary] [dim] [setnumber args...])
+function(aero_mesh name geo)
+  set(extra ${ARGN})
+  set(fmt -format msh41)
+  list(FIND extra BINARY has_bin)
+  if(NOT has_bin EQUAL -1)
+    list(REMOVE_ITEM extra BINARY)
+    list(APPEND fmt -bin)
+  endif()
+  set(out ${AERO_MESH_DIR}/${name}.msh)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${GMSH_EXECUTABLE} -3 ${AERO_GEO_DIR}/${geo} ${fmt} ${extra} -o ${out} > ${AERO_MESH_DIR}/${name}.log
+    DEPENDS ${AERO_GEO_DIR}/${geo} VERBATIM)
+  set(aero_meshes ${aero_meshes} ${out} PARENT_SCOPE)
+endfunction()
+
+aero_mesh(box box.geo)
+aero_mesh(box_bin box.geo BINARY)
+aero_mesh(box_fine box.geo -setnumber h 0.125)
+aero_mesh(stretched stretched.geo)
+aero_mesh(hybrid hybrid.geo)
+aero_mesh(hybrid_bin hybrid.geo BINARY)
+aero_mesh(wedge wedge.geo)
+aero_mesh(tube_50 tube.geo -setnumber N 50)
+aero_mesh(tube_100 tube.geo -setnumber N 100)
+aero_mesh(tube_200 tube.geo -setnumber N 200)
+add_custom_command(OUTPUT ${AERO_MESH_DIR}/pyramids_bin.msh
+  COMMAND ${GMSH_EXECUTABLE} ${AERO_GEO_DIR}/pyramids.msh -save -bin -format msh41
+          -o ${AERO_MESH_DIR}/pyramids_bin.msh > ${AERO_MESH_DIR}/pyramids_bin.log
+  DEPENDS ${AERO_GEO_DIR}/pyramids.msh VERBATIM)
+list(APPEND aero_meshes ${AERO_MESH_DIR}/pyramids_bin.msh)
+add_custom_target(aero_test_meshes DEPENDS ${aero_meshes})
+
+add_executable(aero_unit_tests
+  test_mesh.cpp
+  test_dual.cpp
+  test_flux.cpp)
+add_executable(aero_flow_tests
+  test_wedge.cpp)
+foreach(t aero_unit_tests aero_flow_tests)
+  add_dependencies(${t} aero_test_meshes)
+  target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}")
+  gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60)
+endforeach()

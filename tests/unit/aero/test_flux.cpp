@@ -1,0 +1,72 @@
+// Numerical fluxes: consistency, conservation, upwinding.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flexflight/aero/flux.hpp"
+
+using namespace flexflight::aero;
+
+namespace {
+const double kS[3] = {0.3, -0.2, 0.9};
+
+void expectNear(const double* a, const double* b, double tol) {
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(a[k], b[k], tol * (1 + std::fabs(b[k]))) << "component " << k;
+}
+}  // namespace
+
+TEST(AeroFlux, ConsistentWithPhysicalFlux) {
+  const double W[][5] = {{1.2, 100, -20, 5, 1e5}, {0.4, 600, 30, -50, 2e4}, {1.0, 0.5, 0.1, 0.0, 1.0 / 1.4}};
+  FluxParams par;
+  for (FluxScheme s : {FluxScheme::Roe, FluxScheme::AusmPlusUp})
+    for (const auto& w : W)
+      for (double vg : {0.0, 0.37}) {
+        par.M_inf = 0.5;
+        double F[5], Fe[5];
+        numericalFlux(s, w, w, kS, vg, par, F);
+        physicalFlux(w, kS, vg, par.gamma, Fe);
+        expectNear(F, Fe, 1e-13);
+      }
+}
+
+TEST(AeroFlux, ConservativeUnderReversal) {
+  const double WL[5] = {1.0, 50, 10, -5, 9e4}, WR[5] = {0.8, 20, -10, 3, 7e4};
+  const double Sm[3] = {-kS[0], -kS[1], -kS[2]};
+  FluxParams par;
+  for (FluxScheme s : {FluxScheme::Roe, FluxScheme::AusmPlusUp}) {
+    double F[5], G[5];
+    numericalFlux(s, WL, WR, kS, 0.1, par, F);
+    numericalFlux(s, WR, WL, Sm, -0.1, par, G);
+    for (int k = 0; k < 5; ++k) EXPECT_NEAR(F[k], -G[k], 1e-10 * (1 + std::fabs(F[k])));
+  }
+}
+
+TEST(AeroFlux, SupersonicFlowIsFullyUpwind) {
+  // Normal Mach 2 from left to right: both schemes return the left physical flux.
+  const double n = std::sqrt(kS[0] * kS[0] + kS[1] * kS[1] + kS[2] * kS[2]);
+  const double c = std::sqrt(1.4 * 1e5 / 1.2), V = 2.0 * c;
+  const double WL[5] = {1.2, V * kS[0] / n, V * kS[1] / n, V * kS[2] / n, 1e5};
+  const double WR[5] = {1.1, 1.05 * WL[1], 1.05 * WL[2], 1.05 * WL[3], 1.1e5};
+  FluxParams par;
+  par.M_inf = 2.0;
+  double Fe[5];
+  physicalFlux(WL, kS, 0.0, 1.4, Fe);
+  for (FluxScheme s : {FluxScheme::Roe, FluxScheme::AusmPlusUp}) {
+    double F[5];
+    numericalFlux(s, WL, WR, kS, 0.0, par, F);
+    expectNear(F, Fe, 1e-12);
+  }
+}
+
+TEST(AeroFlux, StationaryContactIsExact) {
+  // Density jump at rest with equal pressure: no mass flux, pressure flux only.
+  const double WL[5] = {1.0, 0, 0, 0, 1.0}, WR[5] = {0.125, 0, 0, 0, 1.0};
+  FluxParams par;
+  for (FluxScheme s : {FluxScheme::Roe, FluxScheme::AusmPlusUp}) {
+    double F[5];
+    numericalFlux(s, WL, WR, kS, 0.0, par, F);
+    EXPECT_NEAR(F[0], 0.0, 1e-14);
+    EXPECT_NEAR(F[1], kS[0], 1e-14);
+    EXPECT_NEAR(F[4], 0.0, 1e-14);
+  }
+}
