@@ -18,7 +18,9 @@ namespace flexflight::master {
 
 namespace {
 
-std::string yesNo(bool b) { return b ? "true" : "false"; }
+std::string yesNo(bool b) {
+  return b ? "true" : "false";
+}
 
 std::string opt(const std::optional<double>& x) {
   if (!x) return "-";
@@ -89,7 +91,8 @@ int runInfo(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
     out << "Variables: " << md.variables.size();
     for (const auto& [c, n] : counts) out << ", " << n << ' ' << toString(c);
     out << '\n';
-    std::vector<std::vector<std::string>> rows{{"name", "vr", "type", "causality", "variability", "start", "unit", "description"}};
+    std::vector<std::vector<std::string>> rows{
+        {"name", "vr", "type", "causality", "variability", "start", "unit", "description"}};
     for (const auto& v : md.variables)
       rows.push_back({v.name, std::to_string(v.vr), v.typeElement, toString(v.causality), toString(v.variability),
                       v.start.value_or("-"), v.unit.empty() ? "-" : v.unit, v.description});
@@ -160,8 +163,10 @@ void runtimeChecks(Checker& c, const std::shared_ptr<const Fmu>& fmu) {
   const double h = md.defaultExperiment && md.defaultExperiment->stepSize ? *md.defaultExperiment->stepSize : 1e-3;
   AllVariables all;
   for (const auto& v : md.variables) {
-    auto& list = v.type == VarType::Real ? all.real : v.type == VarType::Integer ? all.integer
-               : v.type == VarType::Boolean ? all.boolean : all.string;
+    auto& list = v.type == VarType::Real      ? all.real
+                 : v.type == VarType::Integer ? all.integer
+                 : v.type == VarType::Boolean ? all.boolean
+                                              : all.string;
     list.push_back(v.vr);
   }
   std::string step = "setup, enter/exit initialization at t=" + opt(t0);
@@ -175,7 +180,9 @@ void runtimeChecks(Checker& c, const std::shared_ptr<const Fmu>& fmu) {
       if (!(v.causality == Causality::input || v.initial == Initial::exact || v.initial == Initial::approx)) continue;
       switch (v.type) {
         case VarType::Real: slave->setReal({v.vr}, {std::strtod(v.start->c_str(), nullptr)}); break;
-        case VarType::Integer: slave->setInteger({v.vr}, {static_cast<int>(std::strtol(v.start->c_str(), nullptr, 10))}); break;
+        case VarType::Integer:
+          slave->setInteger({v.vr}, {static_cast<int>(std::strtol(v.start->c_str(), nullptr, 10))});
+          break;
         case VarType::Boolean: slave->setBoolean({v.vr}, {*v.start == "true" || *v.start == "1"}); break;
         case VarType::String: slave->setString({v.vr}, {*v.start}); break;
       }
@@ -211,11 +218,15 @@ void runtimeChecks(Checker& c, const std::shared_ptr<const Fmu>& fmu) {
     slave->getString(all.string, sv);
     std::string nonFinite;
     for (std::size_t i = 0; i < r1.size(); ++i)
-      if (!std::isfinite(r1[i])) nonFinite += (nonFinite.empty() ? "" : ", ") + md.byValueReference(VarType::Real, all.real[i])->name;
-    const std::string what = "get all variables (" + std::to_string(all.real.size()) + " Real, " + std::to_string(all.integer.size()) +
-                             " Integer, " + std::to_string(all.boolean.size()) + " Boolean, " + std::to_string(all.string.size()) + " String)";
-    if (nonFinite.empty()) c.pass(what);
-    else c.fail(what, "not finite after one step: " + nonFinite);
+      if (!std::isfinite(r1[i]))
+        nonFinite += (nonFinite.empty() ? "" : ", ") + md.byValueReference(VarType::Real, all.real[i])->name;
+    const std::string what = "get all variables (" + std::to_string(all.real.size()) + " Real, " +
+                             std::to_string(all.integer.size()) + " Integer, " + std::to_string(all.boolean.size()) +
+                             " Boolean, " + std::to_string(all.string.size()) + " String)";
+    if (nonFinite.empty())
+      c.pass(what);
+    else
+      c.fail(what, "not finite after one step: " + nonFinite);
   } catch (const std::exception& e) {
     c.fail("get all variables", e.what());
     return;
@@ -235,8 +246,10 @@ void runtimeChecks(Checker& c, const std::shared_ptr<const Fmu>& fmu) {
       slave->doStep(t1, h);
       slave->getReal(all.real, b);
       std::string diff;
-      if (sameBits(a, b, diff, all.real, md)) c.pass(what);
-      else c.fail(what, "after restore: " + diff);
+      if (sameBits(a, b, diff, all.real, md))
+        c.pass(what);
+      else
+        c.fail(what, "after restore: " + diff);
       if (!cs.canSerializeFMUstate) {
         c.skip("FMU state serialization (canSerializeFMUstate=false)");
       } else {
@@ -247,8 +260,10 @@ void runtimeChecks(Checker& c, const std::shared_ptr<const Fmu>& fmu) {
         slave->doStep(t1, h);
         std::vector<double> d;
         slave->getReal(all.real, d);
-        if (sameBits(a, d, diff, all.real, md)) c.pass(swhat + " (" + std::to_string(bytes.size()) + " bytes)");
-        else c.fail(swhat, "after deserialize: " + diff);
+        if (sameBits(a, d, diff, all.real, md))
+          c.pass(swhat + " (" + std::to_string(bytes.size()) + " bytes)");
+        else
+          c.fail(swhat, "after deserialize: " + diff);
       }
     } catch (const std::exception& e) {
       c.fail(what, e.what());
@@ -284,9 +299,11 @@ int runCheck(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
     // (1) schema
     try {
       auto v = validateSchema(mdPath);
-      if (v.empty()) c.pass("schema: modelDescription.xml is valid against the FMI 2.0 XSD");
+      if (v.empty())
+        c.pass("schema: modelDescription.xml is valid against the FMI 2.0 XSD");
       else {
-        c.fail("schema: modelDescription.xml is not valid against the FMI 2.0 XSD (" + std::to_string(v.size()) + " errors)");
+        c.fail("schema: modelDescription.xml is not valid against the FMI 2.0 XSD (" + std::to_string(v.size()) +
+               " errors)");
         for (const auto& x : v) out << "  " << x.toString("modelDescription.xml") << '\n';
       }
     } catch (const std::exception& e) {
@@ -302,7 +319,8 @@ int runCheck(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
     }
     if (md) {
       auto v = checkRules(*md);
-      if (v.empty()) c.pass("FMI 2.0 rules: " + std::to_string(md->variables.size()) + " variables, ModelStructure, units, types");
+      if (v.empty())
+        c.pass("FMI 2.0 rules: " + std::to_string(md->variables.size()) + " variables, ModelStructure, units, types");
       else {
         c.fail("FMI 2.0 rules (" + std::to_string(v.size()) + " violations)");
         for (const auto& x : v) out << "  " << x.toString(md->fileName) << '\n';
@@ -324,8 +342,11 @@ int runCheck(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
       c.fail("load binary", "no <CoSimulation> element: nothing to load");
     }
 
-    if (c.failed() == 0) out << "check passed: " << c.passed() << " checks, " << fmuPath << '\n';
-    else out << "check FAILED: " << c.failed() << " of " << (c.failed() + c.passed()) << " checks failed, " << fmuPath << '\n';
+    if (c.failed() == 0)
+      out << "check passed: " << c.passed() << " checks, " << fmuPath << '\n';
+    else
+      out << "check FAILED: " << c.failed() << " of " << (c.failed() + c.passed()) << " checks failed, " << fmuPath
+          << '\n';
     return c.failed() == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     err << "flexflight check: " << e.what() << '\n';

@@ -57,7 +57,8 @@ void extract(zip_t* z, const std::string& fmuPath, const std::string& dir) {
     const char* name = zip_get_name(z, static_cast<zip_uint64_t>(i), 0);
     if (!name) throw Error(fmuPath + ": cannot read entry " + std::to_string(i) + ": " + zip_strerror(z));
     if (!isSafeEntryName(name))
-      throw Error(fmuPath + ": zip entry \"" + name + "\" has an absolute path or a '..' component; refusing to unpack");
+      throw Error(fmuPath + ": zip entry \"" + name +
+                  "\" has an absolute path or a '..' component; refusing to unpack");
   }
   std::vector<char> buf(1 << 16);
   for (zip_int64_t i = 0; i < n; ++i) {
@@ -86,7 +87,8 @@ std::string percentEncode(const std::string& path) {
   static const char* hex = "0123456789ABCDEF";
   std::string out;
   for (unsigned char c : path) {
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || std::strchr("/-._~", c)) out += static_cast<char>(c);
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || std::strchr("/-._~", c))
+      out += static_cast<char>(c);
     else {
       out += '%';
       out += hex[c >> 4];
@@ -133,6 +135,8 @@ FmuArchive::~FmuArchive() {
   }
 }
 
-std::string FmuArchive::resourcesUri() const { return "file://" + percentEncode(resourcesDirectory()); }
+std::string FmuArchive::resourcesUri() const {
+  return "file://" + percentEncode(resourcesDirectory());
+}
 
 }  // namespace flexflight::master

@@ -137,24 +137,28 @@ std::shared_ptr<Fmu> Fmu::open(const std::string& fmuPath) {
   if (!fs::is_regular_file(mdPath)) throw Error(fmuPath + ": no modelDescription.xml at the root of the archive");
   std::shared_ptr<const ModelDescription> md;
   try {
-    md = std::make_shared<const ModelDescription>(parseModelDescriptionString(readFile(mdPath), "modelDescription.xml"));
+    md =
+        std::make_shared<const ModelDescription>(parseModelDescriptionString(readFile(mdPath), "modelDescription.xml"));
   } catch (const Error& e) {
     throw Error(fmuPath + ": " + e.what());
   }
   if (md->fmiVersion != "2.0")
     throw Error(fmuPath + ": modelDescription.xml: fmiVersion=\"" + md->fmiVersion + "\", only FMI 2.0 is supported");
   if (!md->coSimulation)
-    throw Error(fmuPath + ": modelDescription.xml has no <CoSimulation> element; only Co-Simulation FMUs can be imported");
+    throw Error(fmuPath +
+                ": modelDescription.xml has no <CoSimulation> element; only Co-Simulation FMUs can be imported");
   if (md->guid.empty()) throw Error(fmuPath + ": modelDescription.xml: guid is empty");
   return load(std::move(archive), std::move(md));
 }
 
 std::shared_ptr<Fmu> Fmu::load(std::shared_ptr<const FmuArchive> archive, std::shared_ptr<const ModelDescription> md) {
   if (!md->coSimulation)
-    throw Error(archive->fmuPath() + ": modelDescription.xml has no <CoSimulation> element; only Co-Simulation FMUs can be imported");
+    throw Error(archive->fmuPath() +
+                ": modelDescription.xml has no <CoSimulation> element; only Co-Simulation FMUs can be imported");
   const std::string& id = md->coSimulation->modelIdentifier;
   if (!isCIdentifier(id))  // it names the .so: keep it from pointing anywhere else
-    throw Error(archive->fmuPath() + ": modelDescription.xml: modelIdentifier \"" + id + "\" is not a valid C identifier");
+    throw Error(archive->fmuPath() + ": modelDescription.xml: modelIdentifier \"" + id +
+                "\" is not a valid C identifier");
   std::shared_ptr<Fmu> fmu(new Fmu());
   fmu->archive_ = std::move(archive);
   fmu->md_ = std::move(md);
@@ -166,7 +170,8 @@ std::shared_ptr<Fmu> Fmu::load(std::shared_ptr<const FmuArchive> archive, std::s
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(fmu->archive_->directory() + "/binaries", ec))
       platforms += (platforms.empty() ? "" : ", ") + e.path().filename().string();
-    throw Error(fmuPath + ": " + rel + " not found (binaries present: " + (platforms.empty() ? "none" : platforms) + ")");
+    throw Error(fmuPath + ": " + rel + " not found (binaries present: " + (platforms.empty() ? "none" : platforms) +
+                ")");
   }
   dlerror();
   fmu->handle_ = dlopen(fmu->libraryPath_.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -176,18 +181,20 @@ std::shared_ptr<Fmu> Fmu::load(std::shared_ptr<const FmuArchive> archive, std::s
   }
   fmu->api_ = std::make_unique<detail::Fmi2Api>();
   std::string missing;
-#define FLEXFLIGHT_RESOLVE(f)                                                                     \
-  fmu->api_->f = reinterpret_cast<fmi2##f##TYPE*>(dlsym(fmu->handle_, "fmi2" #f));                 \
+#define FLEXFLIGHT_RESOLVE(f)                                                      \
+  fmu->api_->f = reinterpret_cast<fmi2##f##TYPE*>(dlsym(fmu->handle_, "fmi2" #f)); \
   if (!fmu->api_->f) missing += std::string(missing.empty() ? "" : ", ") + "fmi2" #f;
   FLEXFLIGHT_FMI2_CS_FUNCTIONS(FLEXFLIGHT_RESOLVE)
 #undef FLEXFLIGHT_RESOLVE
   if (!missing.empty()) throw Error(fmuPath + ": " + rel + " does not export " + missing);
   const char* version = fmu->api_->GetVersion();
   if (!version || std::strcmp(version, "2.0") != 0)
-    throw Error(fmuPath + ": " + rel + ": fmi2GetVersion() returned \"" + (version ? version : "(null)") + "\", expected \"2.0\"");
+    throw Error(fmuPath + ": " + rel + ": fmi2GetVersion() returned \"" + (version ? version : "(null)") +
+                "\", expected \"2.0\"");
   const char* platform = fmu->api_->GetTypesPlatform();
   if (!platform || std::strcmp(platform, "default") != 0)
-    throw Error(fmuPath + ": " + rel + ": fmi2GetTypesPlatform() returned \"" + (platform ? platform : "(null)") + "\", expected \"default\"");
+    throw Error(fmuPath + ": " + rel + ": fmi2GetTypesPlatform() returned \"" + (platform ? platform : "(null)") +
+                "\", expected \"default\"");
   return fmu;
 }
 
@@ -203,7 +210,8 @@ std::unique_ptr<FmuSlave> loadFmu(const std::string& fmuPath, const std::string&
 // ---------------------------------------------------------------------------------------------
 // FmuSlave
 
-FmuSlave::FmuSlave(std::shared_ptr<const Fmu> fmu, std::string instanceName, LogSink sink, const FmuSlaveOptions& options)
+FmuSlave::FmuSlave(std::shared_ptr<const Fmu> fmu, std::string instanceName, LogSink sink,
+                   const FmuSlaveOptions& options)
     : fmu_(std::move(fmu)), name_(std::move(instanceName)), sink_(std::move(sink)) {
   if (!sink_) sink_ = streamLogSink(std::cerr);
   const ModelDescription& md = fmu_->modelDescription();
@@ -214,8 +222,8 @@ FmuSlave::FmuSlave(std::shared_ptr<const Fmu> fmu, std::string instanceName, Log
   component_ = fmu_->api().Instantiate(name_.c_str(), fmi2CoSimulation, md.guid.c_str(), resources.c_str(),
                                        &callbacks_->functions, options.visible, options.loggingOn);
   if (!component_)
-    throw Error(name_ + ": fmi2Instantiate(guid=\"" + md.guid + "\", resources=\"" + resources + "\") of " + fmu_->fmuPath() +
-                " failed: " + (lastMessage().empty() ? "the FMU logged no message" : lastMessage()));
+    throw Error(name_ + ": fmi2Instantiate(guid=\"" + md.guid + "\", resources=\"" + resources + "\") of " +
+                fmu_->fmuPath() + " failed: " + (lastMessage().empty() ? "the FMU logged no message" : lastMessage()));
   if (options.loggingOn && !options.logCategories.empty()) {
     std::vector<fmi2String> cats;
     for (const auto& c : options.logCategories) cats.push_back(c.c_str());
@@ -239,7 +247,9 @@ FmuSlave::~FmuSlave() {
   api.FreeInstance(component_);
 }
 
-const std::string& FmuSlave::lastMessage() const { return lastError_.empty() ? lastAny_ : lastError_; }
+const std::string& FmuSlave::lastMessage() const {
+  return lastError_.empty() ? lastAny_ : lastError_;
+}
 
 std::string FmuSlave::expandReferences(const std::string& msg) const {
   // FMI 2.0 section 2.1.5: "#r12#" names the Real with value reference 12 (i, b, s likewise);
@@ -258,8 +268,10 @@ std::string FmuSlave::expandReferences(const std::string& msg) const {
     std::size_t end = msg.find('#', i + 1);
     if (end != std::string::npos && end > i + 2 && std::strchr("ribs", msg[i + 1]) &&
         msg.find_first_not_of("0123456789", i + 2) == end) {
-      const VarType t = msg[i + 1] == 'r' ? VarType::Real : msg[i + 1] == 'i' ? VarType::Integer
-                      : msg[i + 1] == 'b' ? VarType::Boolean : VarType::String;
+      const VarType t = msg[i + 1] == 'r'   ? VarType::Real
+                        : msg[i + 1] == 'i' ? VarType::Integer
+                        : msg[i + 1] == 'b' ? VarType::Boolean
+                                            : VarType::String;
       const unsigned vr = static_cast<unsigned>(std::stoul(msg.substr(i + 2, end - i - 2)));
       if (const ModelVariable* v = modelDescription().byValueReference(t, vr)) {
         out += v->name;
@@ -295,11 +307,14 @@ void FmuSlave::prepareCall() {
 void FmuSlave::check(int status, const std::function<std::string()>& call) {
   if (status == fmi2OK) return;
   if (status == fmi2Warning) {
-    log(fmi2Warning, "flexflight", (call() + " returned fmi2Warning" + (lastAny_.empty() ? "" : ": " + lastAny_)).c_str());
+    log(fmi2Warning, "flexflight",
+        (call() + " returned fmi2Warning" + (lastAny_.empty() ? "" : ": " + lastAny_)).c_str());
     return;
   }
-  if (status == fmi2Fatal) phase_ = Phase::fatal;
-  else if (phase_ != Phase::fatal) phase_ = Phase::failed;
+  if (status == fmi2Fatal)
+    phase_ = Phase::fatal;
+  else if (phase_ != Phase::fatal)
+    phase_ = Phase::failed;
   const std::string& m = lastMessage();
   throw Error(name_ + ": " + call() + " returned " + statusName(status) + ": " +
               (m.empty() ? "the FMU logged no message (instantiate with loggingOn for more)" : m));
@@ -314,8 +329,10 @@ std::string FmuSlave::names(VarType type, const std::vector<unsigned>& vrs) cons
     }
     if (i) s += ", ";
     s += std::to_string(vrs[i]);
-    if (const ModelVariable* v = modelDescription().byValueReference(type, vrs[i])) s += " " + v->name;
-    else s += " (no such " + std::string(toString(type)) + " variable)";
+    if (const ModelVariable* v = modelDescription().byValueReference(type, vrs[i]))
+      s += " " + v->name;
+    else
+      s += " (no such " + std::string(toString(type)) + " variable)";
   }
   return s + "]";
 }
@@ -346,7 +363,8 @@ StepOutcome FmuSlave::doStep(double t, double h) {
   const int s = fmu_->api().DoStep(component_, t, h, fmi2False);
   auto call = [&] { return "fmi2DoStep(t=" + num(t) + ", h=" + num(h) + ")"; };
   if (s == fmi2Discard) {
-    log(fmi2Discard, "flexflight", (call() + " returned fmi2Discard" + (lastAny_.empty() ? "" : ": " + lastAny_)).c_str());
+    log(fmi2Discard, "flexflight",
+        (call() + " returned fmi2Discard" + (lastAny_.empty() ? "" : ": " + lastAny_)).c_str());
     return StepOutcome::discard;
   }
   if (s == fmi2Pending) {
@@ -372,7 +390,8 @@ void FmuSlave::reset() {
 namespace {
 void sameSize(const std::string& instance, const char* call, std::size_t nvr, std::size_t nval) {
   if (nvr != nval)
-    throw Error(instance + ": " + call + ": " + std::to_string(nvr) + " value references but " + std::to_string(nval) + " values");
+    throw Error(instance + ": " + call + ": " + std::to_string(nvr) + " value references but " + std::to_string(nval) +
+                " values");
 }
 }  // namespace
 
@@ -438,7 +457,9 @@ void FmuSlave::setString(const std::vector<unsigned>& vrs, const std::vector<std
         [&] { return "fmi2SetString(" + names(VarType::String, vrs) + ")"; });
 }
 
-bool FmuSlave::canSaveState() const { return modelDescription().coSimulation->canGetAndSetFMUstate; }
+bool FmuSlave::canSaveState() const {
+  return modelDescription().coSimulation->canGetAndSetFMUstate;
+}
 
 std::unique_ptr<SlaveState> FmuSlave::saveState() {
   if (!canSaveState())
@@ -468,11 +489,13 @@ void FmuSlave::restoreState(const SlaveState& state) {
 
 std::vector<std::uint8_t> FmuSlave::serializeState(const SlaveState& state) {
   if (!modelDescription().coSimulation->canSerializeFMUstate)
-    throw Error(name_ + ": cannot serialize the FMU state: " + fmu_->fmuPath() + " declares canSerializeFMUstate=false");
+    throw Error(name_ + ": cannot serialize the FMU state: " + fmu_->fmuPath() +
+                " declares canSerializeFMUstate=false");
   const auto& s = ownState(state, this, name_);
   std::size_t size = 0;
   prepareCall();
-  check(fmu_->api().SerializedFMUstateSize(component_, s.state, &size), [] { return std::string("fmi2SerializedFMUstateSize"); });
+  check(fmu_->api().SerializedFMUstateSize(component_, s.state, &size),
+        [] { return std::string("fmi2SerializedFMUstateSize"); });
   std::vector<std::uint8_t> bytes(size);
   prepareCall();
   check(fmu_->api().SerializeFMUstate(component_, s.state, reinterpret_cast<fmi2Byte*>(bytes.data()), size),
@@ -482,10 +505,12 @@ std::vector<std::uint8_t> FmuSlave::serializeState(const SlaveState& state) {
 
 std::unique_ptr<SlaveState> FmuSlave::deserializeState(const std::vector<std::uint8_t>& bytes) {
   if (!modelDescription().coSimulation->canSerializeFMUstate)
-    throw Error(name_ + ": cannot deserialize an FMU state: " + fmu_->fmuPath() + " declares canSerializeFMUstate=false");
+    throw Error(name_ + ": cannot deserialize an FMU state: " + fmu_->fmuPath() +
+                " declares canSerializeFMUstate=false");
   auto s = std::make_unique<detail::FmuState>();
   prepareCall();
-  check(fmu_->api().DeSerializeFMUstate(component_, reinterpret_cast<const fmi2Byte*>(bytes.data()), bytes.size(), &s->state),
+  check(fmu_->api().DeSerializeFMUstate(component_, reinterpret_cast<const fmi2Byte*>(bytes.data()), bytes.size(),
+                                        &s->state),
         [&] { return "fmi2DeSerializeFMUstate(size=" + std::to_string(bytes.size()) + ")"; });
   s->owner = this;
   liveStates_.insert(s.get());

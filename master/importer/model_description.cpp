@@ -17,10 +17,10 @@ namespace flexflight::master {
 
 namespace {
 
-using detail::XmlDocPtr;
 using detail::attr;
 using detail::elementChildren;
 using detail::nameIs;
+using detail::XmlDocPtr;
 
 struct Reader {
   std::string file;
@@ -52,9 +52,7 @@ struct Reader {
     if (!v) return std::nullopt;
     return real(n, name, *v);
   }
-  double real(const xmlNode* n, const char* name, double dflt) const {
-    return optReal(n, name).value_or(dflt);
-  }
+  double real(const xmlNode* n, const char* name, double dflt) const { return optReal(n, name).value_or(dflt); }
 
   unsigned long unsignedValue(const xmlNode* n, const char* name, const std::string& v) const {
     char* end = nullptr;
@@ -162,7 +160,8 @@ struct Reader {
     v.causalityText = str(n, "causality");
     v.variabilityText = str(n, "variability");
     v.initialText = str(n, "initial");
-    if (auto h = attr(n, "canHandleMultipleSetPerTimeInstant")) v.canHandleMultipleSetPerTimeInstant = *h == "true" || *h == "1";
+    if (auto h = attr(n, "canHandleMultipleSetPerTimeInstant"))
+      v.canHandleMultipleSetPerTimeInstant = *h == "true" || *h == "1";
     bool ok = true;
     v.causality = causality(v.causalityText, ok);
     if (!ok) fail(n, v.name + ": unknown causality \"" + v.causalityText + "\"");
@@ -175,25 +174,37 @@ struct Reader {
       }
     if (!typeNode) fail(n, v.name + ": no type element (Real, Integer, Boolean, String or Enumeration)");
     v.typeElement = reinterpret_cast<const char*>(typeNode->name);
-    if (v.typeElement == "Real") v.type = VarType::Real;
-    else if (v.typeElement == "Integer") v.type = VarType::Integer;
-    else if (v.typeElement == "Enumeration") v.type = VarType::Integer, v.isEnumeration = true;
-    else if (v.typeElement == "Boolean") v.type = VarType::Boolean;
-    else if (v.typeElement == "String") v.type = VarType::String;
-    else fail(typeNode, v.name + ": unknown type element <" + v.typeElement + ">");
+    if (v.typeElement == "Real")
+      v.type = VarType::Real;
+    else if (v.typeElement == "Integer")
+      v.type = VarType::Integer;
+    else if (v.typeElement == "Enumeration")
+      v.type = VarType::Integer, v.isEnumeration = true;
+    else if (v.typeElement == "Boolean")
+      v.type = VarType::Boolean;
+    else if (v.typeElement == "String")
+      v.type = VarType::String;
+    else
+      fail(typeNode, v.name + ": unknown type element <" + v.typeElement + ">");
 
     // The schema's default "continuous" is illegal for non-Real types; like FMPy and the
     // generator (fmi2/tools/generate_variables.py) we take "discrete" for them.
-    if (v.variabilityText.empty()) v.variability = v.type == VarType::Real ? Variability::continuous : Variability::discrete;
+    if (v.variabilityText.empty())
+      v.variability = v.type == VarType::Real ? Variability::continuous : Variability::discrete;
     else {
       v.variability = variability(v.variabilityText, ok);
       if (!ok) fail(n, v.name + ": unknown variability \"" + v.variabilityText + "\"");
     }
-    if (v.initialText.empty()) v.initial = defaultInitial(v.causality, v.variability);
-    else if (v.initialText == "exact") v.initial = Initial::exact;
-    else if (v.initialText == "approx") v.initial = Initial::approx;
-    else if (v.initialText == "calculated") v.initial = Initial::calculated;
-    else fail(n, v.name + ": unknown initial \"" + v.initialText + "\"");
+    if (v.initialText.empty())
+      v.initial = defaultInitial(v.causality, v.variability);
+    else if (v.initialText == "exact")
+      v.initial = Initial::exact;
+    else if (v.initialText == "approx")
+      v.initial = Initial::approx;
+    else if (v.initialText == "calculated")
+      v.initial = Initial::calculated;
+    else
+      fail(n, v.name + ": unknown initial \"" + v.initialText + "\"");
 
     v.declaredType = str(typeNode, "declaredType");
     v.quantity = str(typeNode, "quantity");
@@ -212,7 +223,8 @@ struct Reader {
 
   static Initial defaultInitial(Causality c, Variability v) {
     // FMI 2.0 section 2.2.7, default of "initial" per causality/variability (cases A-G).
-    if (v == Variability::constant) return (c == Causality::output || c == Causality::local) ? Initial::exact : Initial::none;
+    if (v == Variability::constant)
+      return (c == Causality::output || c == Causality::local) ? Initial::exact : Initial::none;
     switch (c) {
       case Causality::parameter: return Initial::exact;
       case Causality::calculatedParameter:
@@ -252,8 +264,7 @@ struct Reader {
   ModelDescription document(const xmlNode* root) const {
     ModelDescription md;
     md.fileName = file;
-    if (!root || !nameIs(root, "fmiModelDescription"))
-      fail(root, "root element is not <fmiModelDescription>");
+    if (!root || !nameIs(root, "fmiModelDescription")) fail(root, "root element is not <fmiModelDescription>");
     md.rootLine = lineOf(root);
     md.fmiVersion = str(root, "fmiVersion");
     md.modelName = str(root, "modelName");
@@ -311,9 +322,12 @@ struct Reader {
       } else if (nameIs(e, "ModelStructure")) {
         md.modelStructure.line = lineOf(e);
         for (const xmlNode* l : elementChildren(e)) {
-          if (nameIs(l, "Outputs")) md.modelStructure.outputs = unknowns(l);
-          else if (nameIs(l, "Derivatives")) md.modelStructure.derivatives = unknowns(l);
-          else if (nameIs(l, "InitialUnknowns")) md.modelStructure.initialUnknowns = unknowns(l);
+          if (nameIs(l, "Outputs"))
+            md.modelStructure.outputs = unknowns(l);
+          else if (nameIs(l, "Derivatives"))
+            md.modelStructure.derivatives = unknowns(l);
+          else if (nameIs(l, "InitialUnknowns"))
+            md.modelStructure.initialUnknowns = unknowns(l);
         }
       }
     }

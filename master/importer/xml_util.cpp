@@ -58,8 +58,8 @@ int SourceLines::startLine(int endLine, const char* elementName) const {
     const std::string& line = lines_[static_cast<std::size_t>(l - 1)];
     for (std::size_t p = line.find(open); p != std::string::npos; p = line.find(open, p + 1)) {
       const std::size_t after = p + open.size();
-      if (after == line.size() || line[after] == ' ' || line[after] == '>' || line[after] == '/' || line[after] == '\t' ||
-          line[after] == '\r')
+      if (after == line.size() || line[after] == ' ' || line[after] == '>' || line[after] == '/' ||
+          line[after] == '\t' || line[after] == '\r')
         return l;
     }
   }
@@ -85,8 +85,8 @@ XmlDocPtr readXmlFile(const std::string& path) {
 XmlDocPtr readXmlMemory(const std::string& xml, const std::string& name) {
   std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
   if (!ctxt) throw Error(name + ": cannot create an XML parser (out of memory)");
-  XmlDocPtr doc(xmlCtxtReadMemory(ctxt.get(), xml.data(), static_cast<int>(xml.size()), name.c_str(), nullptr,
-                                  kXmlParseOptions));
+  XmlDocPtr doc(
+      xmlCtxtReadMemory(ctxt.get(), xml.data(), static_cast<int>(xml.size()), name.c_str(), nullptr, kXmlParseOptions));
   if (!doc || !ctxt->wellFormed) throw Error(lastErrorText(ctxt.get(), name));
   return doc;
 }

@@ -44,7 +44,9 @@ inline bool nameIs(const xmlNode* n, const char* name) {
   return n && xmlStrEqual(n->name, reinterpret_cast<const xmlChar*>(name));
 }
 
-inline int lineOf(const xmlNode* n) { return n ? static_cast<int>(xmlGetLineNo(n)) : 0; }
+inline int lineOf(const xmlNode* n) {
+  return n ? static_cast<int>(xmlGetLineNo(n)) : 0;
+}
 
 inline std::optional<std::string> attr(const xmlNode* n, const char* name) {
   xmlChar* v = xmlGetNoNsProp(n, reinterpret_cast<const xmlChar*>(name));

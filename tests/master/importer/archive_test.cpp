@@ -1,13 +1,13 @@
 // FmuArchive: unpack into a private temporary directory, remove it afterwards, refuse entries
 // that would escape it, and name the file in every error.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <zip.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/fmu_archive.hpp"
@@ -30,8 +30,10 @@ class ArchiveTest : public ::testing::Test {
     setenv("TMPDIR", (dir_ / "tmp").c_str(), 1);
   }
   void TearDown() override {
-    if (oldTmp_) setenv("TMPDIR", oldTmp_->c_str(), 1);
-    else unsetenv("TMPDIR");
+    if (oldTmp_)
+      setenv("TMPDIR", oldTmp_->c_str(), 1);
+    else
+      unsetenv("TMPDIR");
     fs::remove_all(dir_);
   }
   // Writes a zip with the given (name, content) entries; names ending in '/' are directories.
@@ -75,7 +77,9 @@ TEST_F(ArchiveTest, UnpacksIntoPrivateTempDirAndRemovesIt) {
   const std::string fmu = makeZip("a.fmu", {{"modelDescription.xml", "<fmiModelDescription/>"},
                                             {"resources/", ""},
                                             {"resources/table.csv", "t,x\n0,1\n"},
-                                            {"binaries/linux64/a.so", std::string("\x7f" "ELF\0\1", 6)}});
+                                            {"binaries/linux64/a.so", std::string("\x7f"
+                                                                                  "ELF\0\1",
+                                                                                  6)}});
   std::string unpacked;
   {
     ffm::FmuArchive a(fmu);
@@ -102,7 +106,8 @@ TEST_F(ArchiveTest, ResourcesUriIsPercentEncoded) {
 }
 
 TEST_F(ArchiveTest, RejectsParentDirectoryEntry) {
-  const std::string fmu = makeZip("evil.fmu", {{"modelDescription.xml", "x"}, {"resources/../../escaped.txt", "gotcha"}});
+  const std::string fmu =
+      makeZip("evil.fmu", {{"modelDescription.xml", "x"}, {"resources/../../escaped.txt", "gotcha"}});
   try {
     ffm::FmuArchive a(fmu);
     FAIL() << "no exception";

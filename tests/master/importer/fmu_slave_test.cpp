@@ -1,5 +1,7 @@
 // Loading real FMUs built by this project: the test FMUs of tests/fmus (mass, faulty) and the
 // flight FMU, through Fmu/FmuSlave and the check/info commands.
+#include "flexflight/master/fmu_slave.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,14 +10,15 @@
 
 #include "flexflight/master/commands.hpp"
 #include "flexflight/master/error.hpp"
-#include "flexflight/master/fmu_slave.hpp"
 
 namespace ffm = flexflight::master;
 namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 struct Collected {
   std::vector<ffm::LogRecord> records;
@@ -167,9 +170,10 @@ TEST(Commands, CheckPassesOnMassFmu) {
   EXPECT_EQ(ffm::runCheck(TEST_FMU_MASS, out, err), 0) << out.str() << err.str();
   const std::string o = out.str();
   EXPECT_FALSE(contains(o, "FAIL")) << o;
-  for (const char* step : {"PASS schema", "PASS FMI 2.0 rules: 9 variables", "PASS load binaries/linux64/ff_test_mass.so and resolve 34",
-                           "PASS instantiate", "PASS doStep(t=0, h=0.01)", "PASS get all variables (8 Real, 1 Integer",
-                           "PASS FMU state: save", "PASS FMU state: serialize", "PASS terminate and free", "check passed: 11 checks"})
+  for (const char* step :
+       {"PASS schema", "PASS FMI 2.0 rules: 9 variables", "PASS load binaries/linux64/ff_test_mass.so and resolve 34",
+        "PASS instantiate", "PASS doStep(t=0, h=0.01)", "PASS get all variables (8 Real, 1 Integer",
+        "PASS FMU state: save", "PASS FMU state: serialize", "PASS terminate and free", "check passed: 11 checks"})
     EXPECT_TRUE(contains(o, step)) << "missing '" << step << "' in\n" << o;
 }
 
@@ -183,7 +187,9 @@ TEST(Commands, InfoListsCapabilitiesAndVariables) {
   EXPECT_TRUE(contains(o, "  canGetAndSetFMUstate                   true\n")) << o;
   EXPECT_TRUE(contains(o, "DefaultExperiment: startTime=0 stopTime=2 stepSize=0.01")) << o;
   EXPECT_TRUE(contains(o, "Variables: 9, 6 parameter, 1 input, 2 output")) << o;
-  EXPECT_TRUE(contains(o, "  n_sub 5  Integer parameter fixed       20    -     RK4 sub-steps per communication step\n")) << o;
+  EXPECT_TRUE(
+      contains(o, "  n_sub 5  Integer parameter fixed       20    -     RK4 sub-steps per communication step\n"))
+      << o;
 }
 #endif
 
@@ -259,7 +265,8 @@ TEST(FlightFmu, TwoInstancesInterleavedGiveIdenticalResults) {
   b->getReal(reals, rb);
   ASSERT_EQ(ra.size(), rb.size());
   for (std::size_t i = 0; i < ra.size(); ++i)
-    EXPECT_TRUE(ra[i] == rb[i] || (std::isnan(ra[i]) && std::isnan(rb[i]))) << md.byValueReference(ffm::VarType::Real, reals[i])->name;
+    EXPECT_TRUE(ra[i] == rb[i] || (std::isnan(ra[i]) && std::isnan(rb[i])))
+        << md.byValueReference(ffm::VarType::Real, reals[i])->name;
   a->terminate();
   b->terminate();
 }

@@ -1,8 +1,9 @@
 // Parsing a hand-written model description (data/valid.xml): every value read back as written.
+#include "flexflight/master/model_description.hpp"
+
 #include <gtest/gtest.h>
 
 #include "flexflight/master/error.hpp"
-#include "flexflight/master/model_description.hpp"
 
 namespace ffm = flexflight::master;
 
@@ -105,7 +106,7 @@ TEST(ModelDescription, ParsesVariablesWithDefaultsAndLines) {
 
   const ffm::ModelVariable* dv = md.find("der(v)");
   ASSERT_NE(dv, nullptr);
-  EXPECT_EQ(dv->causality, ffm::Causality::local);  // default
+  EXPECT_EQ(dv->causality, ffm::Causality::local);   // default
   EXPECT_EQ(dv->initial, ffm::Initial::calculated);  // default for a continuous local
   EXPECT_EQ(dv->derivative.value_or(0), 3u);
   EXPECT_EQ(dv->unit, "m/s2");

@@ -1,16 +1,16 @@
 // Schema validation and the FMI 2.0 prose rules: the valid description passes both; each file in
 // data/rules breaks exactly one rule and must be reported with the right line and subject.
+#include "flexflight/master/validate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/model_description.hpp"
-#include "flexflight/master/validate.hpp"
 
 namespace ffm = flexflight::master;
 namespace fs = std::filesystem;
@@ -36,10 +36,17 @@ Expectation expectationOf(const std::string& path) {
   std::string l1, l2;
   std::getline(in, l1);
   std::getline(in, l2);
-  std::smatch m;
-  static const std::regex re(R"(<!-- expect: (\d+) \| (.*) \| (.*) \| (valid|invalid) -->)");
-  if (!std::regex_match(l2, m, re)) throw std::runtime_error(path + ": second line is not an expect comment");
-  return {std::stoi(m[1]), m[2], m[3], m[4] == "valid"};
+  // <!-- expect: LINE | SUBJECT | TEXT | valid|invalid -->
+  const std::string open = "<!-- expect: ", close = " -->";
+  if (l2.rfind(open, 0) != 0 || l2.size() < open.size() + close.size())
+    throw std::runtime_error(path + ": second line is not an expect comment");
+  std::vector<std::string> f;
+  std::string body = l2.substr(open.size(), l2.size() - open.size() - close.size());
+  for (std::size_t p; (p = body.find(" | ")) != std::string::npos; body = body.substr(p + 3))
+    f.push_back(body.substr(0, p));
+  f.push_back(body);
+  if (f.size() != 4) throw std::runtime_error(path + ": expect comment needs 4 fields");
+  return {std::stoi(f[0]), f[1], f[2], f[3] == "valid"};
 }
 
 std::vector<std::string> ruleFiles() {
@@ -87,11 +94,14 @@ TEST(Schema, EnvironmentOverridesTheSchemaDirectory) {
     ffm::validateSchema(kData + "/valid.xml");
     ADD_FAILURE() << "no exception for a missing schema";
   } catch (const ffm::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/schema/fmi2ModelDescription.xsd"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/schema/fmi2ModelDescription.xsd"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("FLEXFLIGHT_SCHEMA_DIR"), std::string::npos) << e.what();
   }
-  if (old) setenv("FLEXFLIGHT_SCHEMA_DIR", saved.c_str(), 1);
-  else unsetenv("FLEXFLIGHT_SCHEMA_DIR");
+  if (old)
+    setenv("FLEXFLIGHT_SCHEMA_DIR", saved.c_str(), 1);
+  else
+    unsetenv("FLEXFLIGHT_SCHEMA_DIR");
 }
 
 TEST(Rules, ValidDescriptionHasNoViolation) {
@@ -111,7 +121,8 @@ TEST(Rules, EachBrokenFileIsReportedOnceWithLineAndSubject) {
     ASSERT_EQ(v.size(), 1u) << joined(v, md.fileName);
     EXPECT_EQ(v[0].line, e.line) << v[0].toString(md.fileName);
     EXPECT_EQ(v[0].subject, e.subject) << v[0].toString(md.fileName);
-    EXPECT_NE(v[0].what.find(e.text), std::string::npos) << v[0].toString(md.fileName) << "\n  expected text: " << e.text;
+    EXPECT_NE(v[0].what.find(e.text), std::string::npos)
+        << v[0].toString(md.fileName) << "\n  expected text: " << e.text;
     const auto s = ffm::validateSchema(f);
     EXPECT_EQ(s.empty(), e.schemaValid) << joined(s, md.fileName);
   }

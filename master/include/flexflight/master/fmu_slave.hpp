@@ -47,7 +47,7 @@ struct FmuSlaveOptions {
   bool loggingOn = false;                  // fmi2Instantiate's loggingOn
   std::vector<std::string> logCategories;  // if non-empty (and loggingOn): fmi2SetDebugLogging
   bool visible = false;
-  std::optional<double> tolerance;         // passed to fmi2SetupExperiment if set
+  std::optional<double> tolerance;  // passed to fmi2SetupExperiment if set
 };
 
 class Fmu : public std::enable_shared_from_this<Fmu> {

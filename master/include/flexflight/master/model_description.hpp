@@ -16,14 +16,14 @@ enum class Initial { none, exact, approx, calculated };  // none: not applicable
 
 // One ScalarVariable. The VariableDescription part is what the coupling algorithms see.
 struct ModelVariable : VariableDescription {
-  int line = 0;                        // line of <ScalarVariable> in the XML
-  unsigned index = 0;                  // 1-based position in ModelVariables (ModelStructure uses it)
-  bool isEnumeration = false;          // type == Integer then
-  std::string typeElement;             // "Real", "Integer", "Boolean", "String", "Enumeration"
-  std::string causalityText;           // as written (empty: default "local")
-  std::string variabilityText;         // as written (empty: default)
-  std::string initialText;             // as written (empty: default from the standard's table)
-  Initial initial = Initial::none;     // effective (written or default)
+  int line = 0;                     // line of <ScalarVariable> in the XML
+  unsigned index = 0;               // 1-based position in ModelVariables (ModelStructure uses it)
+  bool isEnumeration = false;       // type == Integer then
+  std::string typeElement;          // "Real", "Integer", "Boolean", "String", "Enumeration"
+  std::string causalityText;        // as written (empty: default "local")
+  std::string variabilityText;      // as written (empty: default)
+  std::string initialText;          // as written (empty: default from the standard's table)
+  Initial initial = Initial::none;  // effective (written or default)
   std::string declaredType;
   std::string quantity;
   std::string displayUnit;
@@ -103,7 +103,7 @@ struct ModelExchangeCapabilities {
 
 // <Unknown index=".." dependencies=".." dependenciesKind=".."/> of ModelStructure.
 struct Unknown {
-  unsigned index = 0;                                // 1-based into ModelVariables
+  unsigned index = 0;                                 // 1-based into ModelVariables
   std::optional<std::vector<unsigned>> dependencies;  // absent: depends on everything
   std::vector<std::string> dependenciesKind;
   bool hasDependenciesKind = false;
@@ -117,8 +117,8 @@ struct ModelStructure {
 
 struct ModelDescription {
   std::string fileName = "modelDescription.xml";  // for messages ("<fileName>:<line>: ...")
-  std::string fmiVersion, modelName, guid, description, author, version, generationTool,
-      generationDateAndTime, variableNamingConvention = "flat";
+  std::string fmiVersion, modelName, guid, description, author, version, generationTool, generationDateAndTime,
+      variableNamingConvention = "flat";
   std::optional<unsigned> numberOfEventIndicators;
   int rootLine = 0;
   std::optional<CoSimulationCapabilities> coSimulation;
