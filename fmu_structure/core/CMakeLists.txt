@@ -4,7 +4,10 @@
 find_package(Spectra 1.0 REQUIRED)
 add_library(flexflight_structure_core STATIC
   src/fe_model.cpp
-  src/modal_analysis.cpp)
+  src/modal_analysis.cpp
+  src/modal_model.cpp
+  src/mode_import.cpp
+  src/fe_input.cpp)
 target_include_directories(flexflight_structure_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flexflight_structure_core
   PUBLIC Eigen3::Eigen
