@@ -3,8 +3,8 @@
 
 Usage: plot_csv.py RESULTS.csv OUT.png [COLUMN ...]
 
-Without COLUMN arguments every numeric column except time is plotted, grouped into one panel per
-component (the part of "component.variable" before the first dot), at most 8 curves per panel.
+Without COLUMN arguments every column except time is plotted (at most 36), one small panel per
+column ("component.variable" as its title) in a grid of up to three columns.
 Exit status: 0 written, 2 usage/input error, 3 matplotlib missing (install python3-matplotlib).
 """
 import csv
@@ -52,22 +52,27 @@ def main(argv):
     if missing:
         print(f"plot_csv.py: {csv_path}: no column(s) {', '.join(missing)}; have {', '.join(header)}", file=sys.stderr)
         return 2
-    groups = {}
-    for n in names:
-        groups.setdefault(n.split(".", 1)[0], []).append(n)
-    panels = []
-    for comp, members in groups.items():
-        for i in range(0, len(members), 8):
-            panels.append((comp, members[i:i + 8]))
+    # One small panel per column (units differ between columns), in a grid of up to 3 columns.
+    limit = 36
+    if len(names) > limit:
+        print(f"plot_csv.py: plotting the first {limit} of {len(names)} columns; name columns to choose", file=sys.stderr)
+        names = names[:limit]
+    ncol = 1 if len(names) == 1 else 2 if len(names) <= 4 else 3
+    nrow = (len(names) + ncol - 1) // ncol
     t = cols["time"]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.6 * len(panels) + 0.6), sharex=True, squeeze=False)
-    for ax, (comp, members) in zip(axes[:, 0], panels):
-        for n in members:
-            ax.plot(t, cols[n], label=n.split(".", 1)[-1])
-        ax.set_title(comp, fontsize=10, loc="left")
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 2.2 * nrow + 0.5), sharex=True, squeeze=False)
+    for k, ax in enumerate(axes.flat):
+        if k >= len(names):
+            ax.set_visible(False)
+            continue
+        ax.plot(t, cols[names[k]], lw=1.2)
+        ax.set_title(names[k], fontsize=9, loc="left")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, loc="best", ncol=2)
-    axes[-1, 0].set_xlabel("time [s]")
+        ax.tick_params(labelsize=8)
+        if k >= len(names) - ncol:
+            ax.set_xlabel("time [s]", fontsize=8)
+            ax.xaxis.set_tick_params(labelbottom=True)
+    fig.suptitle(csv_path, fontsize=9)
     fig.tight_layout()
     fig.savefig(png_path, dpi=110)
     print(f"plot_csv.py: wrote {png_path} ({len(names)} curves)")

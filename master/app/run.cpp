@@ -186,6 +186,7 @@ int runScenario(const RunOptions& opt, std::ostream& out, std::ostream& err) {
       if (!fs::exists(script)) {
         out << "plot skipped: " << script.string() << " not found (set FLEXFLIGHT_PLOT_SCRIPT)\n";
       } else {
+        out.flush();  // the script writes to the same terminal
         const int rc = runPlot(script, csvPath, png);
         if (rc == 0) out << "plot: " << png.string() << "\n";
         else if (rc == 127) out << "plot skipped: python3 not found\n";

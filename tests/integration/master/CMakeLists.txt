@@ -9,3 +9,14 @@ target_compile_definitions(master_integration_tests PRIVATE
   FLEXFLIGHT_BINARY="$<TARGET_FILE:flexflight>")
 add_dependencies(master_integration_tests flexflight mass_package spring_package faulty_package)
 gtest_discover_tests(master_integration_tests DISCOVERY_TIMEOUT 30)
+
+# Flight FMU through the master == flight core run directly (needs the flight FMU).
+if(TARGET flight_package AND TARGET flexflight_flight_core)
+  add_executable(master_flight_tests flight_test.cpp)
+  target_link_libraries(master_flight_tests PRIVATE flexflight_run flexflight_flight_core GTest::gtest_main)
+  target_compile_definitions(master_flight_tests PRIVATE
+    FLEXFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLEXFLIGHT_FMU_DIR="${FLEXFLIGHT_FMU_DIR}")
+  add_dependencies(master_flight_tests flight_package)
+  gtest_discover_tests(master_flight_tests DISCOVERY_TIMEOUT 30)
+endif()
