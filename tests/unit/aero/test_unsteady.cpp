@@ -1,0 +1,216 @@
+// Dual time stepping: Sod shock tube against the exact Riemann solution (L1 convergence),
+// second-order time accuracy of BDF2, thread-count independence.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flexflight/aero/solver.hpp"
+
+using namespace flexflight::aero;
+
+namespace {
+std::string meshPath(const std::string& name) { return std::string(AERO_MESH_DIR) + "/" + name; }
+constexpr double g = 1.4;
+
+// Exact solution of the Riemann problem (Toro, ch. 4): density at x/t = xi.
+struct Riemann {
+  double rL, uL, pL, rR, uR, pR, p_star, u_star;
+  Riemann(double rl, double ul, double pl, double rr, double ur, double pr)
+      : rL(rl), uL(ul), pL(pl), rR(rr), uR(ur), pR(pr) {
+    auto f = [](double p, double r, double pk, double& df) {
+      const double c = std::sqrt(g * pk / r);
+      if (p > pk) {
+        const double A = 2 / ((g + 1) * r), B = (g - 1) / (g + 1) * pk, s = std::sqrt(A / (p + B));
+        df = s * (1 - 0.5 * (p - pk) / (p + B));
+        return (p - pk) * s;
+      }
+      const double e = (g - 1) / (2 * g);
+      df = 1 / (r * c) * std::pow(p / pk, -(g + 1) / (2 * g));
+      return 2 * c / (g - 1) * (std::pow(p / pk, e) - 1);
+    };
+    double p = 0.5 * (pL + pR);
+    for (int k = 0; k < 100; ++k) {
+      double dL, dR;
+      const double F = f(p, rL, pL, dL) + f(p, rR, pR, dR) + uR - uL;
+      p = std::max(1e-12, p - F / (dL + dR));
+    }
+    double d;
+    p_star = p;
+    u_star = 0.5 * (uL + uR) + 0.5 * (f(p, rR, pR, d) - f(p, rL, pL, d));
+  }
+  double density(double xi) const {
+    const double cL = std::sqrt(g * pL / rL), cR = std::sqrt(g * pR / rR);
+    if (xi < u_star) {
+      if (p_star > pL) {
+        const double S = uL - cL * std::sqrt((g + 1) / (2 * g) * p_star / pL + (g - 1) / (2 * g));
+        return xi < S ? rL : rL * (p_star / pL + (g - 1) / (g + 1)) / ((g - 1) / (g + 1) * p_star / pL + 1);
+      }
+      const double r_star = rL * std::pow(p_star / pL, 1 / g);
+      const double head = uL - cL, tail = u_star - cL * std::pow(p_star / pL, (g - 1) / (2 * g));
+      if (xi < head) return rL;
+      if (xi > tail) return r_star;
+      return rL * std::pow(2 / (g + 1) + (g - 1) / ((g + 1) * cL) * (uL - xi), 2 / (g - 1));
+    }
+    if (p_star > pR) {
+      const double S = uR + cR * std::sqrt((g + 1) / (2 * g) * p_star / pR + (g - 1) / (2 * g));
+      return xi > S ? rR : rR * (p_star / pR + (g - 1) / (g + 1)) / ((g - 1) / (g + 1) * p_star / pR + 1);
+    }
+    const double r_star = rR * std::pow(p_star / pR, 1 / g);
+    const double head = uR + cR, tail = u_star + cR * std::pow(p_star / pR, (g - 1) / (2 * g));
+    if (xi > head) return rR;
+    if (xi < tail) return r_star;
+    return rR * std::pow(2 / (g + 1) - (g - 1) / ((g + 1) * cR) * (uR - xi), 2 / (g - 1));
+  }
+};
+
+Solver tube(const std::string& mesh, int order, bool limiter, int threads = 1) {
+  SolverOptions opt;
+  opt.order = order;
+  opt.limiter = limiter;
+  opt.threads = threads;
+  opt.cfl_inner = 1e3;
+  FreeStream inf;
+  inf.rho = 1;
+  inf.p = 1;
+  Solver s(readGmsh(meshPath(mesh)), opt, inf);
+  for (const char* b : {"left", "right", "sides"}) s.setBoundary(b, BoundaryKind::SlipWall);
+  return s;
+}
+
+double sodL1(int N, int order) {
+  Solver s = tube("tube_" + std::to_string(N) + ".msh", order, true);
+  s.initialize([](const Vec3& x, double* W) {
+    const bool left = x[0] < 0.5;
+    W[0] = left ? 1.0 : 0.125;
+    W[1] = W[2] = W[3] = 0;
+    W[4] = left ? 1.0 : 0.1;
+  });
+  const double t_end = 0.2;
+  const int steps = static_cast<int>(std::ceil(t_end / (0.4 / N)));
+  s.startUnsteady();
+  for (int k = 0; k < steps; ++k) s.step(t_end / steps, 40, 3);
+  const Riemann exact(1.0, 0, 1.0, 0.125, 0, 0.1);
+  double err = 0, vol = 0;
+  for (int i = 0; i < s.dual().n_nodes; ++i) {
+    const double x = s.dual().xyz[3 * i];
+    err += std::fabs(s.state()[5 * i] - exact.density((x - 0.5) / t_end)) * s.dual().volume[i];
+    vol += s.dual().volume[i];
+  }
+  return err / vol;
+}
+}  // namespace
+
+TEST(AeroSod, ExactRiemannSolverReference) {
+  const Riemann r(1.0, 0, 1.0, 0.125, 0, 0.1);
+  EXPECT_NEAR(r.p_star, 0.30313, 1e-5);  // Toro, Table 4.2, test 1
+  EXPECT_NEAR(r.u_star, 0.92745, 1e-5);
+}
+
+TEST(AeroSod, DensityL1ErrorConvergesSecondOrderLimited) {
+  const double e50 = sodL1(50, 2), e100 = sodL1(100, 2), e200 = sodL1(200, 2);
+  const double r1 = std::log2(e50 / e100), r2 = std::log2(e100 / e200);
+  std::printf("Sod, 2nd order: L1(rho) = %.4e %.4e %.4e, rates %.2f %.2f\n", e50, e100, e200, r1, r2);
+  // Discontinuities bound the rate by about 2/3 (contact) to 1 (shock) for limited MUSCL.
+  EXPECT_LT(e100, e50);
+  EXPECT_LT(e200, e100);
+  EXPECT_GT(r1, 0.6);
+  EXPECT_GT(r2, 0.6);
+  EXPECT_LT(e200, 6e-3);
+}
+
+TEST(AeroSod, FirstOrderConvergesAndIsLessAccurate) {
+  const double e50 = sodL1(50, 1), e100 = sodL1(100, 1);
+  std::printf("Sod, 1st order: L1(rho) = %.4e %.4e, rate %.2f\n", e50, e100, std::log2(e50 / e100));
+  EXPECT_LT(e100, e50);
+  EXPECT_GT(std::log2(e50 / e100), 0.4);
+  EXPECT_GT(e100, sodL1(100, 2));
+}
+
+namespace {
+// Acoustic pulse in a closed tube; returns the density field at t = T.
+std::vector<double> pulse(double dt, double T) {
+  Solver s = tube("tube_50.msh", 2, false);
+  s.initialize([](const Vec3& x, double* W) {
+    W[0] = 1 + 0.01 * std::exp(-std::pow((x[0] - 0.5) / 0.15, 2));
+    W[1] = W[2] = W[3] = 0;
+    W[4] = std::pow(W[0], g);
+  });
+  s.startUnsteady();
+  const int n = static_cast<int>(std::lround(T / dt));
+  for (int k = 0; k < n; ++k) {
+    const auto r = s.step(dt, 200, 9);
+    EXPECT_LT(r.residual, 1e-8 * r.residual0 + 1e-13);
+  }
+  std::vector<double> rho(s.dual().n_nodes);
+  for (int i = 0; i < s.dual().n_nodes; ++i) rho[i] = s.state()[5 * i];
+  return rho;
+}
+
+double diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s / a.size());
+}
+}  // namespace
+
+TEST(AeroTimeAccuracy, Bdf2IsSecondOrderInThePhysicalStep) {
+  // Same mesh for all steps, so the spatial error cancels against the fine-step reference.
+  const double T = 0.3;
+  const auto ref = pulse(T / 320, T);
+  const double e1 = diff(pulse(T / 20, T), ref), e2 = diff(pulse(T / 40, T), ref), e3 = diff(pulse(T / 80, T), ref);
+  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::printf("BDF2 pulse: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, r1, r2);
+  EXPECT_NEAR(r1, 2.0, 0.25);
+  EXPECT_NEAR(r2, 2.0, 0.25);
+}
+
+TEST(AeroThreads, OneAndTwoThreadsGiveIdenticalResults) {
+  auto run = [](int threads) {
+    SolverOptions opt;
+    opt.threads = threads;
+    const FreeStream inf = FreeStream::fromMach(0.7, 0.05, 0.02, 1e5, 300);
+    Solver s(readGmsh(meshPath("box_fine.msh")), opt, inf);
+    for (const char* b : {"xmin", "xmax", "ymin", "ymax"}) s.setBoundary(b, BoundaryKind::FarField);
+    s.setBoundary("zmin", BoundaryKind::SlipWall);
+    s.setBoundary("zmax", BoundaryKind::Symmetry);
+    s.initialize([&](const Vec3& x, double* W) {
+      const double b = std::exp(-20 * ((x[0] - 0.5) * (x[0] - 0.5) + (x[1] - 0.4) * (x[1] - 0.4)));
+      W[0] = inf.rho * (1 + 0.2 * b);
+      W[1] = inf.V[0] * (1 - 0.5 * b);
+      W[2] = inf.V[1];
+      W[3] = inf.V[2] + 30 * b;
+      W[4] = inf.p * (1 + 0.3 * b);
+    });
+    s.solveSteady(10, 12);
+    s.startUnsteady();
+    s.step(1e-4, 5, 12);
+    s.step(1e-4, 5, 12);
+    return s.loads({"zmin"}, {0.5, 0.5, 0}, inf.p);
+  };
+  const Loads a = run(1), b = run(2);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(a.force[k], b.force[k], 1e-12 * std::fabs(a.force[k])) << k;
+    EXPECT_NEAR(a.moment[k], b.moment[k], 1e-12 * std::fabs(a.moment[k]) + 1e-300) << k;
+  }
+  EXPECT_GT(std::fabs(a.force[2]), 0.0);
+  ASSERT_EQ(a.node_force.size(), b.node_force.size());
+  for (std::size_t k = 0; k < a.node_force.size(); ++k)
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(a.node_force[k][d], b.node_force[k][d]);
+}
+
+TEST(AeroLoads, UniformPressureOnAFlatFace) {
+  FreeStream inf;
+  inf.rho = 1.2;
+  inf.p = 2.5e4;
+  Solver s(readGmsh(meshPath("box.msh")), SolverOptions{}, inf);
+  const Loads L = s.loads({"xmin"}, {0, 0, 0}, 0.0);
+  EXPECT_NEAR(L.force[0], -2.5e4, 1e-9);
+  EXPECT_NEAR(L.force[1], 0, 1e-9);
+  EXPECT_NEAR(L.moment[1], -0.5 * 2.5e4, 1e-9);  // centre of pressure (0, 0.5, 0.5)
+  EXPECT_NEAR(L.moment[2], 0.5 * 2.5e4, 1e-9);
+  const Loads all = s.loads({"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}, {0.3, 0.2, 0.1}, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(all.force[k], 0, 1e-9);  // closed surface
+    EXPECT_NEAR(all.moment[k], 0, 1e-9);
+  }
+}
