@@ -303,7 +303,7 @@ int runCheck(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
         c.pass("schema: modelDescription.xml is valid against the FMI 2.0 XSD");
       else {
         c.fail("schema: modelDescription.xml is not valid against the FMI 2.0 XSD (" + std::to_string(v.size()) +
-               " errors)");
+               (v.size() == 1 ? " error)" : " errors)"));
         for (const auto& x : v) out << "  " << x.toString("modelDescription.xml") << '\n';
       }
     } catch (const std::exception& e) {
@@ -322,7 +322,7 @@ int runCheck(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
       if (v.empty())
         c.pass("FMI 2.0 rules: " + std::to_string(md->variables.size()) + " variables, ModelStructure, units, types");
       else {
-        c.fail("FMI 2.0 rules (" + std::to_string(v.size()) + " violations)");
+        c.fail("FMI 2.0 rules (" + std::to_string(v.size()) + (v.size() == 1 ? " violation)" : " violations)"));
         for (const auto& x : v) out << "  " << x.toString(md->fileName) << '\n';
       }
     }

@@ -4,12 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "flexflight/master/commands.hpp"
 #include "flexflight/master/error.hpp"
+#include "flexflight/master/fmu_archive.hpp"
 
 namespace ffm = flexflight::master;
 namespace fs = std::filesystem;
@@ -175,6 +179,82 @@ TEST(Commands, CheckPassesOnMassFmu) {
         "PASS instantiate", "PASS doStep(t=0, h=0.01)", "PASS get all variables (8 Real, 1 Integer",
         "PASS FMU state: save", "PASS FMU state: serialize", "PASS terminate and free", "check passed: 11 checks"})
     EXPECT_TRUE(contains(o, step)) << "missing '" << step << "' in\n" << o;
+}
+
+// An unpacked copy of mass.fmu in a scratch directory, to break on purpose.
+class BrokenMass : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ffm::FmuArchive a(TEST_FMU_MASS);
+    std::string templ = (fs::temp_directory_path() / "ff-broken-mass-XXXXXX").string();
+    ASSERT_NE(mkdtemp(templ.data()), nullptr);
+    dir_ = templ;
+    fs::copy(a.directory(), dir_, fs::copy_options::recursive);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string xml() const {
+    std::ifstream in(dir_ / "modelDescription.xml");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  void setXml(const std::string& text) const { std::ofstream(dir_ / "modelDescription.xml") << text; }
+  int lineOf(const std::string& text, const std::string& part) const {
+    const std::size_t p = text.find(part);
+    return p == std::string::npos ? -1 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + p, '\n'));
+  }
+  fs::path dir_;
+};
+
+TEST_F(BrokenMass, CheckReportsTheRuleViolationAndFails) {
+  std::string text = xml();
+  const std::string entry = "<Unknown index=\"9\" dependencies=\"\"/>";
+  const std::size_t p = text.find(entry);  // first occurrence: in <Outputs>
+  ASSERT_NE(p, std::string::npos);
+  text.erase(p, entry.size());
+  setXml(text);
+  const int line = lineOf(text, "<ScalarVariable name=\"v\"");
+  std::ostringstream out, err;
+  EXPECT_EQ(ffm::runCheck(dir_.string(), out, err), 1);
+  const std::string o = out.str();
+  EXPECT_TRUE(contains(o, "PASS schema")) << o;
+  EXPECT_TRUE(contains(o, "FAIL FMI 2.0 rules (1 violation)")) << o;
+  EXPECT_TRUE(contains(o, "  modelDescription.xml:" + std::to_string(line) +
+                              ": v: causality=output but not listed in ModelStructure/Outputs\n"))
+      << o;
+  EXPECT_TRUE(contains(o, "PASS terminate and free")) << o;  // the runtime checks still run
+  EXPECT_TRUE(contains(o, "check FAILED: 1 of 11 checks failed")) << o;
+}
+
+TEST_F(BrokenMass, MissingBinaryIsNamed) {
+  fs::remove(dir_ / "binaries/linux64/ff_test_mass.so");
+  std::ostringstream out, err;
+  EXPECT_EQ(ffm::runCheck(dir_.string(), out, err), 1);
+  EXPECT_TRUE(contains(out.str(), "binaries/linux64/ff_test_mass.so not found (binaries present: linux64)"))
+      << out.str();
+  try {
+    ffm::loadFmu(dir_.string(), "m", {});
+    FAIL() << "no exception";
+  } catch (const ffm::Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir_.string() + ": binaries/linux64/ff_test_mass.so not found (binaries present: linux64)");
+  }
+}
+
+TEST_F(BrokenMass, SchemaErrorIsReportedWithLine) {
+  std::string text = xml();
+  const std::string from = "causality=\"input\"";
+  const std::size_t p = text.find(from);
+  ASSERT_NE(p, std::string::npos);
+  text.replace(p, from.size(), "causality=\"inlet\"");
+  setXml(text);
+  const int line = lineOf(text, "causality=\"inlet\"");
+  std::ostringstream out, err;
+  EXPECT_EQ(ffm::runCheck(dir_.string(), out, err), 1);
+  EXPECT_TRUE(contains(out.str(), "FAIL schema")) << out.str();
+  EXPECT_TRUE(contains(out.str(), "  modelDescription.xml:" + std::to_string(line) + ": ScalarVariable: "))
+      << out.str();
+  EXPECT_TRUE(contains(out.str(), "FAIL parse modelDescription.xml")) << out.str();
 }
 
 TEST(Commands, InfoListsCapabilitiesAndVariables) {
