@@ -228,8 +228,13 @@ FmuSlave::FmuSlave(std::shared_ptr<const Fmu> fmu, std::string instanceName, Log
     std::vector<fmi2String> cats;
     for (const auto& c : options.logCategories) cats.push_back(c.c_str());
     prepareCall();
-    check(fmu_->api().SetDebugLogging(component_, fmi2True, cats.size(), cats.data()),
-          [] { return std::string("fmi2SetDebugLogging"); });
+    try {
+      check(fmu_->api().SetDebugLogging(component_, fmi2True, cats.size(), cats.data()),
+            [] { return std::string("fmi2SetDebugLogging"); });
+    } catch (...) {  // no destructor runs for a half-built object: free the instance here
+      if (phase_ != Phase::fatal) fmu_->api().FreeInstance(component_);
+      throw;
+    }
   }
   tolerance_ = options.tolerance;
 }

@@ -169,6 +169,25 @@ TEST(FmuSlave, ErrorsNameInstanceCallAndVariable) {
   }
 }
 
+TEST(FmuSlave, UnknownLogCategoryFailsInstantiationCleanly) {
+  auto fmu = ffm::Fmu::open(TEST_FMU_MASS);
+  Collected log;
+  ffm::FmuSlaveOptions o;
+  o.loggingOn = true;
+  o.logCategories = {"logStatusError", "noSuchCategory"};
+  try {
+    fmu->instantiate("dbg", log.sink(), o);
+    FAIL() << "no exception";
+  } catch (const ffm::Error& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "dbg: fmi2SetDebugLogging returned fmi2Error: fmi2SetDebugLogging: unknown log category 'noSuchCategory'");
+  }
+  o.logCategories = {"logStatusError"};
+  auto s = fmu->instantiate("dbg2", log.sink(), o);  // the FMU is still usable after the failed one
+  EXPECT_EQ(s->name(), "dbg2");
+}
+
 TEST(Commands, CheckPassesOnMassFmu) {
   std::ostringstream out, err;
   EXPECT_EQ(ffm::runCheck(TEST_FMU_MASS, out, err), 0) << out.str() << err.str();
