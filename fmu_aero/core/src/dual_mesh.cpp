@@ -30,17 +30,20 @@ std::vector<std::vector<int>> nodeGraph(const Mesh& m) {
   return g;
 }
 
-// Reverse Cuthill-McKee order (order[k] = old node), component by component.
-std::vector<int> rcm(const std::vector<std::vector<int>>& g) {
+// Reverse Cuthill-McKee order (order[k] = old node), component by component; front[v] is
+// the BFS depth counted in the reversed direction (fronts ascend along the order).
+std::vector<int> rcm(const std::vector<std::vector<int>>& g, std::vector<int>& front) {
   const int n = static_cast<int>(g.size());
   std::vector<int> order;
   order.reserve(n);
   std::vector<char> seen(n, 0);
+  std::vector<int> depth(n, 0);
   auto bfs = [&](int start, std::vector<int>& out) {
     out.clear();
     std::vector<char> mark(n, 0);
     out.push_back(start);
     mark[start] = 1;
+    depth[start] = 0;
     for (std::size_t h = 0; h < out.size(); ++h) {
       std::vector<int> nb;
       for (int j : g[out[h]])
@@ -50,21 +53,30 @@ std::vector<int> rcm(const std::vector<std::vector<int>>& g) {
       });
       for (int j : nb) {
         mark[j] = 1;
+        depth[j] = depth[out[h]] + 1;
         out.push_back(j);
       }
     }
   };
   std::vector<int> comp;
+  int offset = 0;
+  front.assign(n, 0);
   for (int s = 0; s < n; ++s) {
     if (seen[s]) continue;
-    // Pseudo-peripheral start: the last node reached by a BFS from s, lowest degree wins.
+    // Pseudo-peripheral start: the last node reached by a BFS from s.
     bfs(s, comp);
-    int start = comp.back();
+    const int start = comp.back();
     bfs(start, comp);
-    for (int v : comp) seen[v] = 1;
+    const int dmax = depth[comp.back()];
+    for (int v : comp) {
+      seen[v] = 1;
+      front[v] = offset + depth[v];
+    }
+    offset += dmax + 1;
     order.insert(order.end(), comp.begin(), comp.end());
   }
   std::reverse(order.begin(), order.end());
+  for (int& f : front) f = offset - 1 - f;
   return order;
 }
 
@@ -74,50 +86,53 @@ Vec3 at(const std::vector<double>& x, int i) { return {x[3 * i], x[3 * i + 1], x
 
 DualMesh buildDualMesh(Mesh& mesh, const DualOptions& opt) {
   const int n = mesh.nNodes();
+  DualMesh d;
+  d.n_nodes = n;
+  d.level_ptr.push_back(0);
   if (opt.renumber) {
-    auto g = nodeGraph(mesh);
-    const std::vector<int> order = rcm(g);
+    const auto g0 = nodeGraph(mesh);
+    std::vector<int> front;
+    const std::vector<int> order = rcm(g0, front);
     std::vector<int> rank(n);
     for (int k = 0; k < n; ++k) rank[order[k]] = k;
-    // Levels: 1 + highest level of the neighbours earlier in RCM order.
-    std::vector<int> level(n, 0);
-    for (int k = 0; k < n; ++k) {
-      const int i = order[k];
-      int l = 0;
-      for (int j : g[i])
-        if (rank[j] < k) l = std::max(l, level[j] + 1);
-      level[i] = l;
+    // Sweep level of each node; nodes of one level are never neighbours.
+    std::vector<long long> level(n, 0);
+    if (opt.sweep == SweepOrdering::FrontColouring) {
+      // Greedy colouring inside each RCM front: level = (front, colour).
+      std::vector<int> colour(n, -1);
+      for (int k = 0; k < n; ++k) {
+        const int i = order[k];
+        std::uint64_t used = 0;
+        for (int j : g0[i])
+          if (front[j] == front[i] && colour[j] >= 0 && colour[j] < 64) used |= 1ull << colour[j];
+        colour[i] = used == ~0ull ? 64 : __builtin_ctzll(~used);
+        if (colour[i] >= 64)  // pathological: fall back to one more level per extra colour
+          for (int j : g0[i])
+            if (front[j] == front[i]) colour[i] = std::max(colour[i], colour[j] + 1);
+        level[i] = static_cast<long long>(front[i]) * 1024 + colour[i];
+      }
+    } else {
+      // Longest chain of lower neighbours in RCM order (Sharov & Nakahashi's wavefronts).
+      for (int k = 0; k < n; ++k) {
+        const int i = order[k];
+        long long l = 0;
+        for (int j : g0[i])
+          if (rank[j] < k) l = std::max(l, level[j] + 1);
+        level[i] = l;
+      }
     }
     std::vector<int> by_level(order);
-    std::stable_sort(by_level.begin(), by_level.end(),
-                     [&](int a, int b) { return level[a] < level[b]; });
+    std::stable_sort(by_level.begin(), by_level.end(), [&](int a, int b) { return level[a] < level[b]; });
     std::vector<int> new_of_old(n);
     for (int k = 0; k < n; ++k) new_of_old[by_level[k]] = k;
     mesh.renumberNodes(new_of_old);
+    for (int k = 1; k < n; ++k)
+      if (level[by_level[k]] != level[by_level[k - 1]]) d.level_ptr.push_back(k);
+  } else {
+    for (int i = 1; i < n; ++i) d.level_ptr.push_back(i);  // sequential sweep
   }
+  d.level_ptr.push_back(n);
   auto g = nodeGraph(mesh);
-
-  DualMesh d;
-  d.n_nodes = n;
-  // Levels in the final numbering (levels are contiguous by construction when renumbered;
-  // without renumbering every node is its own level, i.e. the sequential sweep).
-  {
-    std::vector<int> level(n, 0);
-    for (int i = 0; i < n; ++i)
-      for (int j : g[i])
-        if (j < i) level[i] = std::max(level[i], level[j] + 1);
-    bool contiguous = true;
-    for (int i = 1; i < n; ++i)
-      if (level[i] < level[i - 1]) contiguous = false;
-    d.level_ptr.push_back(0);
-    if (contiguous) {
-      for (int i = 1; i < n; ++i)
-        if (level[i] != level[i - 1]) d.level_ptr.push_back(i);
-    } else {
-      for (int i = 1; i < n; ++i) d.level_ptr.push_back(i);
-    }
-    d.level_ptr.push_back(n);
-  }
 
   // Edges sorted by (i, j), grouped, groups coloured greedily.
   std::vector<std::pair<int, int>> edges;

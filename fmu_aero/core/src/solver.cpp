@@ -36,6 +36,7 @@ Solver::Solver(Mesh mesh, const SolverOptions& opt, const FreeStream& inf)
   if (opt.threads < 1) throw std::invalid_argument("threads must be >= 1");
   DualOptions dopt;
   dopt.edge_group_size = opt.edge_group_size;
+  dopt.sweep = opt.sweep;
   dual_ = buildDualMesh(mesh_, dopt);
   fpar_.gamma = opt.gamma;
   fpar_.entropy_fix = opt.entropy_fix;

@@ -43,9 +43,16 @@ struct DualMesh {
   int nLevels() const { return static_cast<int>(level_ptr.size()) - 1; }
 };
 
+/// How the LU-SGS sweep levels are formed (both are thread-count independent).
+enum class SweepOrdering {
+  FrontColouring,  ///< RCM fronts, greedily coloured inside each front: few, large levels
+  Wavefront,       ///< longest chain of lower neighbours in RCM order: RCM sweep order exactly
+};
+
 struct DualOptions {
   int edge_group_size = 64;  ///< edges per coloured group (locality vs number of colours)
   bool renumber = true;      ///< RCM + level renumbering of the mesh nodes
+  SweepOrdering sweep = SweepOrdering::FrontColouring;
 };
 
 /// Build the edge structure of the mesh (renumbering mesh nodes in place when asked) and

@@ -42,6 +42,7 @@ struct SolverOptions {
   double omega = 1.5;         ///< LU-SGS spectral-radius over-relaxation (1..2)
   int threads = 1;
   int edge_group_size = 64;
+  SweepOrdering sweep = SweepOrdering::FrontColouring;  ///< LU-SGS level formation
 };
 
 /// Convergence record of one pseudo-time or physical-time iteration.

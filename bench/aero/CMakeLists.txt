@@ -1,0 +1,4 @@
+# Aero core benchmark driver (timed, not a test). bench/aero/run_bench.sh generates the meshes
+# with gmsh and runs it; results go to docs/benchmarks.md by hand.
+add_executable(aero_bench aero_bench.cpp)
+target_link_libraries(aero_bench PRIVATE flexflight_aero_core)

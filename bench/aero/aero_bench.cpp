@@ -1,0 +1,87 @@
+// Timed driver: cost of one dual-time inner iteration (residual, second order with
+// least-squares gradients and Venkatakrishnan limiter, Roe flux, plus one LU-SGS forward and
+// backward sweep) per cell and per node, for 1 and 2 threads; memory per cell.
+// usage: aero_bench <mesh.msh> [iterations=20] [threads...=1 2]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "flexflight/aero/solver.hpp"
+
+using namespace flexflight::aero;
+
+namespace {
+long rssKiB() {
+  std::ifstream f("/proc/self/status");
+  std::string key;
+  long v = 0;
+  while (f >> key) {
+    if (key == "VmRSS:") {
+      f >> v;
+      return v;
+    }
+    f.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s <mesh.msh> [iterations] [threads...]\n", argv[0]);
+    return 2;
+  }
+  const std::string path = argv[1];
+  const int iters = argc > 2 ? std::atoi(argv[2]) : 20;
+  std::vector<int> threads;
+  for (int k = 3; k < argc; ++k) threads.push_back(std::atoi(argv[k]));
+  if (threads.empty()) threads = {1, 2};
+
+  const long rss0 = rssKiB();
+  Mesh mesh = readGmsh(path);
+  const int cells = mesh.nCells();
+  const FreeStream inf = FreeStream::fromMach(0.8, 0.04, 0.0, 1e5, 288.15);
+  SolverOptions opt;
+  opt.cfl_inner = 50;
+  Solver s(std::move(mesh), opt, inf);
+  s.setBoundary("wall", BoundaryKind::SlipWall);
+  s.setBoundary("farfield", BoundaryKind::FarField);
+  // A smooth disturbance so that limiter and fluxes do real work.
+  s.initialize([&](const Vec3& x, double* W) {
+    const double b = std::exp(-20 * ((x[0] - 0.5) * (x[0] - 0.5) + (x[1] - 0.5) * (x[1] - 0.5) + x[2] * x[2]));
+    W[0] = inf.rho * (1 + 0.1 * b);
+    W[1] = inf.V[0] * (1 - 0.3 * b);
+    W[2] = inf.V[1];
+    W[3] = inf.V[2] + 20 * b;
+    W[4] = inf.p * (1 + 0.15 * b);
+  });
+  s.startUnsteady();
+  const long rss1 = rssKiB();
+  const int nodes = s.dual().n_nodes;
+  std::printf("mesh %s: %d cells, %d nodes, %d edges, %d colours, %d LU-SGS levels\n", path.c_str(), cells, nodes,
+              s.dual().n_edges, s.dual().nColours(), s.dual().nLevels());
+  std::printf("memory: %.0f B per cell (%.0f B per node), RSS growth %ld KiB\n", 1024.0 * (rss1 - rss0) / cells,
+              1024.0 * (rss1 - rss0) / nodes, rss1 - rss0);
+  const std::vector<double> U0 = s.state();
+  double t1 = 0;
+  for (int nt : threads) {
+    s.options().threads = nt;
+    s.state() = U0;
+    s.startUnsteady();
+    s.step(1e-4, 3, 100);  // warm-up
+    const auto a = std::chrono::steady_clock::now();
+    const auto r = s.step(1e-4, iters, 100);
+    const auto b = std::chrono::steady_clock::now();
+    const double sec = std::chrono::duration<double>(b - a).count();
+    const double per_it = sec / r.inner;
+    if (nt == threads.front()) t1 = per_it * nt;
+    std::printf("threads %d: %d inner iterations, %.4f s/iteration, %.3f us/cell, %.3f us/node, "
+                "parallel efficiency %.0f %%\n",
+                nt, r.inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes, 100.0 * t1 / (per_it * nt));
+  }
+  return 0;
+}
