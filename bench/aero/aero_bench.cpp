@@ -2,6 +2,7 @@
 // least-squares gradients and Venkatakrishnan limiter, Roe flux, plus one LU-SGS forward and
 // backward sweep) per cell and per node, for 1 and 2 threads; memory per cell.
 // usage: aero_bench <mesh.msh> [iterations=20] [threads...=1 2]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -67,21 +68,40 @@ int main(int argc, char** argv) {
   std::printf("memory: %.0f B per cell (%.0f B per node), RSS growth %ld KiB\n", 1024.0 * (rss1 - rss0) / cells,
               1024.0 * (rss1 - rss0) / nodes, rss1 - rss0);
   const std::vector<double> U0 = s.state();
-  double t1 = 0;
-  for (int nt : threads) {
-    s.options().threads = nt;
-    s.state() = U0;
-    s.startUnsteady();
-    s.step(1e-4, 3, 100);  // warm-up
-    const auto a = std::chrono::steady_clock::now();
-    const auto r = s.step(1e-4, iters, 100);
-    const auto b = std::chrono::steady_clock::now();
-    const double sec = std::chrono::duration<double>(b - a).count();
-    const double per_it = sec / r.inner;
-    if (nt == threads.front()) t1 = per_it * nt;
-    std::printf("threads %d: %d inner iterations, %.4f s/iteration, %.3f us/cell, %.3f us/node, "
-                "parallel efficiency %.0f %%\n",
-                nt, r.inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes, 100.0 * t1 / (per_it * nt));
+  struct Variant {
+    const char* name;
+    EdgeLoop edges;
+    SweepParallel sweep;
+  };
+  const Variant variants[] = {{"gather+levels", EdgeLoop::Gather, SweepParallel::Levels},
+                              {"coloured+levels", EdgeLoop::Coloured, SweepParallel::Levels},
+                              {"gather+blocks", EdgeLoop::Gather, SweepParallel::Blocks}};
+  for (const Variant& v : variants) {
+    s.options().edge_loop = v.edges;
+    s.options().sweep_parallel = v.sweep;
+    double t1 = 0;
+    for (int nt : threads) {
+      s.options().threads = nt;
+      s.state() = U0;
+      s.startUnsteady();
+      s.step(1e-4, 3, 100);  // warm-up
+      // Best of three timed runs: the machine is shared.
+      double per_it = 1e300;
+      int inner = 0;
+      for (int rep = 0; rep < 3; ++rep) {
+        s.state() = U0;
+        s.startUnsteady();
+        const auto a = std::chrono::steady_clock::now();
+        const auto r = s.step(1e-4, iters, 100);
+        const auto b = std::chrono::steady_clock::now();
+        per_it = std::min(per_it, std::chrono::duration<double>(b - a).count() / r.inner);
+        inner = r.inner;
+      }
+      if (nt == threads.front()) t1 = per_it * nt;
+      std::printf("%-16s threads %d: %d inner its, %.4f s/it, %.3f us/cell, %.3f us/node, efficiency %.0f %%\n",
+                  v.name, nt, inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes,
+                  100.0 * t1 / (per_it * nt));
+    }
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 // Matrix-free LU-SGS (Jameson-Yoon form with spectral-radius diagonal, Sharov-Nakahashi
 // level ordering for parallel sweeps) and the steady / dual-time drivers.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,11 +32,12 @@ void Solver::lusgs(double cfl, const double* R, double diag_extra) {
   double* dU = dU_.data();
   const double* U = U_.data();
   // Off-diagonal product 0.5 (dF_j . S_ij - lambda_ij dU_j) for the neighbours j of i on one side.
-  auto offDiagonal = [&](int i, bool lower, double* acc) {
+  // Neighbours outside [lo, hi) are skipped (lagged couplings of the block-parallel sweep).
+  auto offDiagonal = [&](int i, bool lower, int lo, int hi, double* acc) {
     for (int k = 0; k < 5; ++k) acc[k] = 0;
     for (int a = d.adj_ptr[i]; a < d.adj_ptr[i + 1]; ++a) {
       const int j = d.adj_node[a];
-      if ((j < i) != lower) continue;
+      if ((j < i) != lower || j < lo || j >= hi) continue;
       const int e = d.adj_edge[a];
       const double sgn = d.edge_i[e] == i ? 1.0 : -1.0;
       const double S[3] = {sgn * d.S[3 * e], sgn * d.S[3 * e + 1], sgn * d.S[3 * e + 2]};
@@ -50,13 +52,34 @@ void Solver::lusgs(double cfl, const double* R, double diag_extra) {
       for (int k = 0; k < 5; ++k) acc[k] += 0.5 * (F1[k] - F0[k] - lam * dUj[k]);
     }
   };
+  const int n = d.n_nodes;
+  if (opt_.sweep_parallel == SweepParallel::Blocks) {
+    const int nb = std::max(1, std::min(opt_.sweep_blocks, n));
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+    for (int b = 0; b < nb; ++b) {
+      const int lo = static_cast<int>(static_cast<long long>(n) * b / nb);
+      const int hi = static_cast<int>(static_cast<long long>(n) * (b + 1) / nb);
+      double acc[5];
+      for (int i = lo; i < hi; ++i) {
+        offDiagonal(i, true, lo, hi, acc);
+        const double D = diag_lam * lam_node_[i] + diag_extra * d.volume[i];
+        for (int k = 0; k < 5; ++k) dU[5 * i + k] = (-R[5 * i + k] - acc[k]) / D;
+      }
+      for (int i = hi - 1; i >= lo; --i) {
+        offDiagonal(i, false, lo, hi, acc);
+        const double D = diag_lam * lam_node_[i] + diag_extra * d.volume[i];
+        for (int k = 0; k < 5; ++k) dU[5 * i + k] -= acc[k] / D;
+      }
+    }
+    return;
+  }
 #pragma omp parallel num_threads(opt_.threads)
   {
     for (int l = 0; l < nl; ++l) {
 #pragma omp for schedule(static)
       for (int i = d.level_ptr[l]; i < d.level_ptr[l + 1]; ++i) {
         double acc[5];
-        offDiagonal(i, true, acc);
+        offDiagonal(i, true, 0, n, acc);
         const double D = diag_lam * lam_node_[i] + diag_extra * d.volume[i];
         for (int k = 0; k < 5; ++k) dU[5 * i + k] = (-R[5 * i + k] - acc[k]) / D;
       }
@@ -65,7 +88,7 @@ void Solver::lusgs(double cfl, const double* R, double diag_extra) {
 #pragma omp for schedule(static)
       for (int i = d.level_ptr[l]; i < d.level_ptr[l + 1]; ++i) {
         double acc[5];
-        offDiagonal(i, false, acc);
+        offDiagonal(i, false, 0, n, acc);
         const double D = diag_lam * lam_node_[i] + diag_extra * d.volume[i];
         for (int k = 0; k < 5; ++k) dU[5 * i + k] -= acc[k] / D;
       }

@@ -162,50 +162,37 @@ void Solver::computePrimitives(const double* U) {
 }
 
 void Solver::computeGradients() {
+  // Node loop over the adjacency: each node owns its sums (no write conflicts, no colours).
   const int n = dual_.n_nodes;
   const DualMesh& d = dual_;
-  const int nt = opt_.threads;
-#pragma omp parallel num_threads(nt)
-  {
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < 15; ++k) grad_[15 * i + k] = 0;
-      for (int k = 0; k < 5; ++k) Wmin_[5 * i + k] = Wmax_[5 * i + k] = W_[5 * i + k];
-    }
-    for (int c = 0; c < d.nColours(); ++c) {
-#pragma omp for schedule(static)
-      for (int g = d.colour_ptr[c]; g < d.colour_ptr[c + 1]; ++g)
-        for (int e = d.group_ptr[g]; e < d.group_ptr[g + 1]; ++e) {
-          const int i = d.edge_i[e], j = d.edge_j[e];
-          const double dx = d.xyz[3 * j] - d.xyz[3 * i], dy = d.xyz[3 * j + 1] - d.xyz[3 * i + 1],
-                       dz = d.xyz[3 * j + 2] - d.xyz[3 * i + 2];
-          double* gi = &grad_[15 * i];
-          double* gj = &grad_[15 * j];
-          for (int k = 0; k < 5; ++k) {
-            const double wi = W_[5 * i + k], wj = W_[5 * j + k], dw = wj - wi;
-            gi[3 * k] += dw * dx;
-            gi[3 * k + 1] += dw * dy;
-            gi[3 * k + 2] += dw * dz;
-            gj[3 * k] += dw * dx;
-            gj[3 * k + 1] += dw * dy;
-            gj[3 * k + 2] += dw * dz;
-            Wmin_[5 * i + k] = std::min(Wmin_[5 * i + k], wj);
-            Wmax_[5 * i + k] = std::max(Wmax_[5 * i + k], wj);
-            Wmin_[5 * j + k] = std::min(Wmin_[5 * j + k], wi);
-            Wmax_[5 * j + k] = std::max(Wmax_[5 * j + k], wi);
-          }
-        }
-    }
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      const double* r = &lsq_inv_[6 * i];
-      double* g = &grad_[15 * i];
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (int i = 0; i < n; ++i) {
+    double r[15] = {};
+    double* wmin = &Wmin_[5 * i];
+    double* wmax = &Wmax_[5 * i];
+    const double* Wi = &W_[5 * i];
+    for (int k = 0; k < 5; ++k) wmin[k] = wmax[k] = Wi[k];
+    const double xi = d.xyz[3 * i], yi = d.xyz[3 * i + 1], zi = d.xyz[3 * i + 2];
+    for (int a = d.adj_ptr[i]; a < d.adj_ptr[i + 1]; ++a) {
+      const int j = d.adj_node[a];
+      const double dx = d.xyz[3 * j] - xi, dy = d.xyz[3 * j + 1] - yi, dz = d.xyz[3 * j + 2] - zi;
+      const double* Wj = &W_[5 * j];
       for (int k = 0; k < 5; ++k) {
-        const double bx = g[3 * k], by = g[3 * k + 1], bz = g[3 * k + 2];
-        g[3 * k] = r[0] * bx + r[1] * by + r[2] * bz;
-        g[3 * k + 1] = r[1] * bx + r[3] * by + r[4] * bz;
-        g[3 * k + 2] = r[2] * bx + r[4] * by + r[5] * bz;
+        const double dw = Wj[k] - Wi[k];
+        r[3 * k] += dw * dx;
+        r[3 * k + 1] += dw * dy;
+        r[3 * k + 2] += dw * dz;
+        wmin[k] = std::min(wmin[k], Wj[k]);
+        wmax[k] = std::max(wmax[k], Wj[k]);
       }
+    }
+    const double* m = &lsq_inv_[6 * i];
+    double* g = &grad_[15 * i];
+    for (int k = 0; k < 5; ++k) {
+      const double bx = r[3 * k], by = r[3 * k + 1], bz = r[3 * k + 2];
+      g[3 * k] = m[0] * bx + m[1] * by + m[2] * bz;
+      g[3 * k + 1] = m[1] * bx + m[3] * by + m[4] * bz;
+      g[3 * k + 2] = m[2] * bx + m[4] * by + m[5] * bz;
     }
   }
 }
@@ -225,35 +212,26 @@ inline double venkat(double d2, double dmax, double dmin, double eps2) {
 void Solver::computeLimiter() {
   const int n = dual_.n_nodes;
   const DualMesh& d = dual_;
-  const int nt = opt_.threads;
   const double c_inf = std::sqrt(opt_.gamma * inf_.p / inf_.rho);
   const double ref[5] = {inf_.rho, c_inf, c_inf, c_inf, inf_.p};
   const double K3 = opt_.venkat_K * opt_.venkat_K * opt_.venkat_K / std::pow(opt_.ref_length, 3);
-#pragma omp parallel num_threads(nt)
-  {
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i)
-      for (int k = 0; k < 5; ++k) phi_[5 * i + k] = 1.0;
-    for (int c = 0; c < d.nColours(); ++c) {
-#pragma omp for schedule(static)
-      for (int g = d.colour_ptr[c]; g < d.colour_ptr[c + 1]; ++g)
-        for (int e = d.group_ptr[g]; e < d.group_ptr[g + 1]; ++e) {
-          const int i = d.edge_i[e], j = d.edge_j[e];
-          const double hx = 0.5 * (d.xyz[3 * j] - d.xyz[3 * i]), hy = 0.5 * (d.xyz[3 * j + 1] - d.xyz[3 * i + 1]),
-                       hz = 0.5 * (d.xyz[3 * j + 2] - d.xyz[3 * i + 2]);
-          const double epsi = K3 * d.volume[i], epsj = K3 * d.volume[j];
-          for (int k = 0; k < 5; ++k) {
-            const double* gi = &grad_[15 * i + 3 * k];
-            const double* gj = &grad_[15 * j + 3 * k];
-            const double di = gi[0] * hx + gi[1] * hy + gi[2] * hz;
-            const double dj = -(gj[0] * hx + gj[1] * hy + gj[2] * hz);
-            const double r2 = ref[k] * ref[k];
-            const double wi = W_[5 * i + k], wj = W_[5 * j + k];
-            phi_[5 * i + k] = std::min(phi_[5 * i + k], venkat(di, Wmax_[5 * i + k] - wi, Wmin_[5 * i + k] - wi, epsi * r2));
-            phi_[5 * j + k] = std::min(phi_[5 * j + k], venkat(dj, Wmax_[5 * j + k] - wj, Wmin_[5 * j + k] - wj, epsj * r2));
-          }
-        }
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (int i = 0; i < n; ++i) {
+    double phi[5] = {1, 1, 1, 1, 1};
+    const double eps = K3 * d.volume[i];
+    const double xi = d.xyz[3 * i], yi = d.xyz[3 * i + 1], zi = d.xyz[3 * i + 2];
+    const double* g = &grad_[15 * i];
+    for (int a = d.adj_ptr[i]; a < d.adj_ptr[i + 1]; ++a) {
+      const int j = d.adj_node[a];
+      const double hx = 0.5 * (d.xyz[3 * j] - xi), hy = 0.5 * (d.xyz[3 * j + 1] - yi),
+                   hz = 0.5 * (d.xyz[3 * j + 2] - zi);
+      for (int k = 0; k < 5; ++k) {
+        const double di = g[3 * k] * hx + g[3 * k + 1] * hy + g[3 * k + 2] * hz;
+        const double wi = W_[5 * i + k];
+        phi[k] = std::min(phi[k], venkat(di, Wmax_[5 * i + k] - wi, Wmin_[5 * i + k] - wi, eps * ref[k] * ref[k]));
+      }
     }
+    for (int k = 0; k < 5; ++k) phi_[5 * i + k] = phi[k];
   }
 }
 
@@ -313,6 +291,42 @@ void Solver::boundaryFlux(int b, const double* Wi, double* F, double& lambda) co
   }
 }
 
+void Solver::edgeFlux(int e, bool second, bool limited, double* F) {
+  const DualMesh& d = dual_;
+  const int i = d.edge_i[e], j = d.edge_j[e];
+  const double* S = &d.S[3 * e];
+  const double* Wi = &W_[5 * i];
+  const double* Wj = &W_[5 * j];
+  double WL[5], WR[5];
+  for (int k = 0; k < 5; ++k) {
+    WL[k] = Wi[k];
+    WR[k] = Wj[k];
+  }
+  if (second) {
+    const double hx = 0.5 * (d.xyz[3 * j] - d.xyz[3 * i]), hy = 0.5 * (d.xyz[3 * j + 1] - d.xyz[3 * i + 1]),
+                 hz = 0.5 * (d.xyz[3 * j + 2] - d.xyz[3 * i + 2]);
+    double L[5], Rr[5];
+    for (int k = 0; k < 5; ++k) {
+      const double* gi = &grad_[15 * i + 3 * k];
+      const double* gj = &grad_[15 * j + 3 * k];
+      const double pi = limited ? phi_[5 * i + k] : 1.0, pj = limited ? phi_[5 * j + k] : 1.0;
+      L[k] = Wi[k] + pi * (gi[0] * hx + gi[1] * hy + gi[2] * hz);
+      Rr[k] = Wj[k] - pj * (gj[0] * hx + gj[1] * hy + gj[2] * hz);
+    }
+    if (L[0] > 0 && L[4] > 0 && Rr[0] > 0 && Rr[4] > 0)  // else first order on this edge
+      for (int k = 0; k < 5; ++k) {
+        WL[k] = L[k];
+        WR[k] = Rr[k];
+      }
+  }
+  numericalFlux(opt_.flux, WL, WR, S, d.vg_n[e], fpar_, F);
+  // Spectral radius of the flux Jacobian at the edge-averaged state (LU-SGS, time step).
+  const double A = std::sqrt(S[0] * S[0] + S[1] * S[1] + S[2] * S[2]);
+  const double un = 0.5 * ((Wi[1] + Wj[1]) * S[0] + (Wi[2] + Wj[2]) * S[1] + (Wi[3] + Wj[3]) * S[2]);
+  const double cm = std::sqrt(opt_.gamma * (Wi[4] + Wj[4]) / (Wi[0] + Wj[0]));
+  lam_edge_[e] = std::fabs(un - d.vg_n[e]) + cm * A;
+}
+
 void Solver::computeResidual(const double* U, double* R) {
   for (std::size_t m = 0; m < marker_set_.size(); ++m)
     if (!marker_set_[m])
@@ -328,60 +342,49 @@ void Solver::computeResidual(const double* U, double* R) {
   const int n = dual_.n_nodes;
   const DualMesh& d = dual_;
   const int nt = opt_.threads;
-  const double g = opt_.gamma;
-  const FluxScheme scheme = opt_.flux;
+  const bool gather = opt_.edge_loop == EdgeLoop::Gather;
+  if (gather && flux_edge_.size() != 5 * static_cast<std::size_t>(d.n_edges)) flux_edge_.assign(5 * d.n_edges, 0.0);
 #pragma omp parallel num_threads(nt)
   {
+    if (gather) {
+      // Fluxes per edge, then each node gathers its edges in adjacency order.
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < 5; ++k) R[5 * i + k] = 0;
-      lam_node_[i] = 0;
-    }
-    for (int c = 0; c < d.nColours(); ++c) {
+      for (int e = 0; e < d.n_edges; ++e) edgeFlux(e, second, limited, &flux_edge_[5 * e]);
 #pragma omp for schedule(static)
-      for (int gr = d.colour_ptr[c]; gr < d.colour_ptr[c + 1]; ++gr)
-        for (int e = d.group_ptr[gr]; e < d.group_ptr[gr + 1]; ++e) {
-          const int i = d.edge_i[e], j = d.edge_j[e];
-          const double* S = &d.S[3 * e];
-          const double* Wi = &W_[5 * i];
-          const double* Wj = &W_[5 * j];
-          double WL[5], WR[5];
-          if (second) {
-            const double hx = 0.5 * (d.xyz[3 * j] - d.xyz[3 * i]), hy = 0.5 * (d.xyz[3 * j + 1] - d.xyz[3 * i + 1]),
-                         hz = 0.5 * (d.xyz[3 * j + 2] - d.xyz[3 * i + 2]);
-            for (int k = 0; k < 5; ++k) {
-              const double* gi = &grad_[15 * i + 3 * k];
-              const double* gj = &grad_[15 * j + 3 * k];
-              const double pi = limited ? phi_[5 * i + k] : 1.0, pj = limited ? phi_[5 * j + k] : 1.0;
-              WL[k] = Wi[k] + pi * (gi[0] * hx + gi[1] * hy + gi[2] * hz);
-              WR[k] = Wj[k] - pj * (gj[0] * hx + gj[1] * hy + gj[2] * hz);
-            }
-            if (!(WL[0] > 0 && WL[4] > 0 && WR[0] > 0 && WR[4] > 0))
-              for (int k = 0; k < 5; ++k) {
-                WL[k] = Wi[k];
-                WR[k] = Wj[k];
-              }
-          } else {
-            for (int k = 0; k < 5; ++k) {
-              WL[k] = Wi[k];
-              WR[k] = Wj[k];
-            }
-          }
-          double F[5];
-          numericalFlux(scheme, WL, WR, S, d.vg_n[e], fpar_, F);
-          for (int k = 0; k < 5; ++k) {
-            R[5 * i + k] += F[k];
-            R[5 * j + k] -= F[k];
-          }
-          // Spectral radius of the flux Jacobian at the edge-averaged state (LU-SGS, time step).
-          const double A = std::sqrt(S[0] * S[0] + S[1] * S[1] + S[2] * S[2]);
-          const double un = 0.5 * ((Wi[1] + Wj[1]) * S[0] + (Wi[2] + Wj[2]) * S[1] + (Wi[3] + Wj[3]) * S[2]);
-          const double cm = std::sqrt(g * (Wi[4] + Wj[4]) / (Wi[0] + Wj[0]));
-          const double lam = std::fabs(un - d.vg_n[e]) + cm * A;
-          lam_edge_[e] = lam;
-          lam_node_[i] += lam;
-          lam_node_[j] += lam;
+      for (int i = 0; i < n; ++i) {
+        double r[5] = {0, 0, 0, 0, 0}, lam = 0;
+        for (int a = d.adj_ptr[i]; a < d.adj_ptr[i + 1]; ++a) {
+          const int e = d.adj_edge[a];
+          const double* F = &flux_edge_[5 * e];
+          const double sgn = d.edge_i[e] == i ? 1.0 : -1.0;
+          for (int k = 0; k < 5; ++k) r[k] += sgn * F[k];
+          lam += lam_edge_[e];
         }
+        for (int k = 0; k < 5; ++k) R[5 * i + k] = r[k];
+        lam_node_[i] = lam;
+      }
+    } else {
+      // Coloured edge groups: a node is written by one group per colour, in a fixed order.
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        for (int k = 0; k < 5; ++k) R[5 * i + k] = 0;
+        lam_node_[i] = 0;
+      }
+      for (int c = 0; c < d.nColours(); ++c) {
+#pragma omp for schedule(static)
+        for (int gr = d.colour_ptr[c]; gr < d.colour_ptr[c + 1]; ++gr)
+          for (int e = d.group_ptr[gr]; e < d.group_ptr[gr + 1]; ++e) {
+            double F[5];
+            edgeFlux(e, second, limited, F);
+            const int i = d.edge_i[e], j = d.edge_j[e];
+            for (int k = 0; k < 5; ++k) {
+              R[5 * i + k] += F[k];
+              R[5 * j + k] -= F[k];
+            }
+            lam_node_[i] += lam_edge_[e];
+            lam_node_[j] += lam_edge_[e];
+          }
+      }
     }
     const int n_groups = static_cast<int>(d.bv_group_ptr.size()) - 1;
 #pragma omp for schedule(static)

@@ -164,10 +164,14 @@ TEST(AeroTimeAccuracy, Bdf2IsSecondOrderInThePhysicalStep) {
   EXPECT_NEAR(r2, 2.0, 0.25);
 }
 
-TEST(AeroThreads, OneAndTwoThreadsGiveIdenticalResults) {
+class AeroThreads : public ::testing::TestWithParam<std::pair<EdgeLoop, SweepParallel>> {};
+
+TEST_P(AeroThreads, OneAndTwoThreadsGiveIdenticalResults) {
   auto run = [](int threads) {
     SolverOptions opt;
     opt.threads = threads;
+    opt.edge_loop = GetParam().first;
+    opt.sweep_parallel = GetParam().second;
     const FreeStream inf = FreeStream::fromMach(0.7, 0.05, 0.02, 1e5, 300);
     Solver s(readGmsh(meshPath("box_fine.msh")), opt, inf);
     for (const char* b : {"xmin", "xmax", "ymin", "ymax"}) s.setBoundary(b, BoundaryKind::FarField);
@@ -197,6 +201,11 @@ TEST(AeroThreads, OneAndTwoThreadsGiveIdenticalResults) {
   for (std::size_t k = 0; k < a.node_force.size(); ++k)
     for (int d = 0; d < 3; ++d) EXPECT_EQ(a.node_force[k][d], b.node_force[k][d]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Variants, AeroThreads,
+                         ::testing::Values(std::make_pair(EdgeLoop::Gather, SweepParallel::Levels),
+                                           std::make_pair(EdgeLoop::Coloured, SweepParallel::Levels),
+                                           std::make_pair(EdgeLoop::Gather, SweepParallel::Blocks)));
 
 TEST(AeroLoads, UniformPressureOnAFlatFace) {
   FreeStream inf;

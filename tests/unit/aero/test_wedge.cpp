@@ -56,9 +56,10 @@ double shockX(const Solver& s, double y0, double p_mid) {
   return NAN;
 }
 
-Solver makeWedge(FluxScheme scheme) {
+Solver makeWedge(FluxScheme scheme, SweepParallel sweep = SweepParallel::Levels) {
   SolverOptions opt;
   opt.flux = scheme;
+  opt.sweep_parallel = sweep;
   opt.cfl = 5;
   opt.cfl_max = 1e3;
   opt.cfl_growth = 1.2;
@@ -149,6 +150,17 @@ TEST(AeroWedge, ExactShockRelationsM2Theta10AusmPlusUp) {
   const auto r = s.solveSteady(1500, 6);
   std::printf("wedge AUSM+-up: %d iterations, residual %.3e -> %.3e\n", r.iterations, r.residual0, r.residual);
   EXPECT_TRUE(r.converged);
+  double p_ratio = 0, beta = 0;
+  checkWedge(s, p_ratio, beta);
+}
+
+TEST(AeroWedge, BlockParallelSweepsConvergeAsFast) {
+  // Lagging the couplings between 16 node blocks costs few iterations and keeps the solution.
+  Solver s = makeWedge(FluxScheme::Roe, SweepParallel::Blocks);
+  const auto r = s.solveSteady(1500, 6);
+  std::printf("wedge Roe, block sweeps: %d iterations\n", r.iterations);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(r.iterations, 600);
   double p_ratio = 0, beta = 0;
   checkWedge(s, p_ratio, beta);
 }

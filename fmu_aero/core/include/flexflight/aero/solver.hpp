@@ -27,6 +27,19 @@ struct FreeStream {
                              double gamma = 1.4, double R_gas = 287.05);
 };
 
+/// How the edge loops of the residual avoid write conflicts between threads (both give
+/// results independent of the thread count).
+enum class EdgeLoop {
+  Coloured,  ///< coloured edge groups accumulate directly into the nodes
+  Gather,    ///< fluxes stored per edge, then gathered by each node (2 barriers, +40 B/edge)
+};
+
+/// How the LU-SGS sweeps are parallelised.
+enum class SweepParallel {
+  Levels,  ///< level-scheduled exact Gauss-Seidel sweep (Sharov-Nakahashi ordering)
+  Blocks,  ///< fixed node blocks swept independently, couplings between blocks lagged
+};
+
 struct SolverOptions {
   double gamma = 1.4;
   FluxScheme flux = FluxScheme::Roe;
@@ -43,6 +56,9 @@ struct SolverOptions {
   int threads = 1;
   int edge_group_size = 64;
   SweepOrdering sweep = SweepOrdering::FrontColouring;  ///< LU-SGS level formation
+  EdgeLoop edge_loop = EdgeLoop::Gather;
+  SweepParallel sweep_parallel = SweepParallel::Levels;
+  int sweep_blocks = 16;  ///< number of blocks of SweepParallel::Blocks (fixed, not the thread count)
 };
 
 /// Convergence record of one pseudo-time or physical-time iteration.
@@ -122,6 +138,7 @@ class Solver {
   void computeGradients();
   void computeLimiter();
   void computeResidual(const double* U, double* R);
+  void edgeFlux(int e, bool second, bool limited, double* F);
   void boundaryFlux(int bv, const double* W, double* F, double& lambda) const;
   /// LU-SGS sweeps: solves (D + L + U) dU = -R with D = V/dtau + omega/2 sum(lambda) + diag_extra*V.
   void lusgs(double cfl, const double* R, double diag_extra);
@@ -138,7 +155,7 @@ class Solver {
 
   std::vector<double> U_, R_, dU_, W_, grad_, phi_, Wmin_, Wmax_;
   std::vector<double> lsq_inv_;          // 6 per node: symmetric inverse of sum d d^T
-  std::vector<double> lam_edge_, lam_node_;
+  std::vector<double> lam_edge_, lam_node_, flux_edge_;
   std::vector<double> U_n_, U_nm1_, vol_n_, vol_nm1_, Rt_;
   double time_ = 0, dt_prev_ = 0;
   int n_steps_ = 0;
