@@ -7,8 +7,11 @@ add_library(flexflight_structure_core STATIC
   src/modal_analysis.cpp
   src/modal_model.cpp
   src/mode_import.cpp
-  src/fe_input.cpp)
+  src/fe_input.cpp
+  src/modal_integrals.cpp
+  src/elastic_dynamics.cpp
+  src/rigid_flexible.cpp)
 target_include_directories(flexflight_structure_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flexflight_structure_core
   PUBLIC Eigen3::Eigen
-  PRIVATE Spectra::Spectra)
+  PRIVATE Spectra::Spectra SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static)

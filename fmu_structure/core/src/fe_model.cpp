@@ -250,7 +250,13 @@ std::vector<NodalMass> nodalMasses(const FeModel& model) {
     const Section& s = model.sections[b.section];
     const double L = (model.nodes[b.n2] - model.nodes[b.n1]).norm();
     const Eigen::Matrix3d R = beamFrame(model.nodes[b.n1], model.nodes[b.n2], b.v_ref);
-    const Eigen::Vector3d Jl = 0.5 * mat.rho * L * Eigen::Vector3d(s.Iy + s.Iz, s.Iy, s.Iz);
+    // The rotational block of the lumped element mass matrix (bendingPlane, lumped): with these
+    // nodal inertias the lumped M is exactly diag(m_i, J_i), so free-free modes of a lumped model
+    // give S1 = S2 = 0 exactly.
+    const bool timo = b.theory == BeamTheory::Timoshenko;
+    const double seg = mat.rho * s.A * L * L * L / 24.0;
+    const Eigen::Vector3d Jl(0.5 * mat.rho * (s.Iy + s.Iz) * L, seg + (timo ? 0.5 * mat.rho * s.Iy * L : 0.0),
+                             seg + (timo ? 0.5 * mat.rho * s.Iz * L : 0.0));
     const Eigen::Matrix3d Jg = R.transpose() * Jl.asDiagonal() * R;
     for (int n : {b.n1, b.n2}) {
       out[n].m += 0.5 * mat.rho * s.A * L;

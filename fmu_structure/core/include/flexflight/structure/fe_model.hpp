@@ -85,8 +85,9 @@ struct FeModel {
   void validate() const;
 };
 
-// Nodal lumped masses (translational mass and section rotary inertia, global axes) for the
-// inertial-coupling integrals: half of each beam's mass at each end, plus the point masses.
+// Nodal lumped masses (translational mass and rotary inertia about the node, global axes) for
+// the inertial-coupling integrals: the diagonal blocks of the lumped mass matrix (half of each
+// beam at each end, with the half-segment's inertia about the node), plus the point masses.
 struct NodalMass {
   double m = 0.0;
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();

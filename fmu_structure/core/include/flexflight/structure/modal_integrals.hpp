@@ -1,0 +1,58 @@
+// Inertia integrals of the rigid-flexible equations (docs/theory.md, "Structural dynamics"),
+// as sums over the lumped nodal masses of a modal model, in body axes about O_b:
+//   m, s0 = sum m rho, J0 = sum (m rho~^T rho~ + J_i),
+//   S1 = sum m Phi,  S2 = sum (m rho~ Phi + J_i Psi),  M_e, K_e (diagonal, from the file),
+//   N_ab = sum m Phi_a^T Phi_b (a, b = x, y, z rows of Phi), P_ab = sum m Phi_a^T rho_b,
+//   H_k = sum m Phi^T e_k~ Phi (skew), from which
+//   X2(eta) = rows (H_k eta)^T,  J(eta) = J0 + dJ(eta),  G(w) = sum m Phi^T w~ Phi = sum w_k H_k,
+//   sum m Phi^T w~ w~ Phi = N(w),  sum m Phi^T w~ w~ rho = c(w).
+// Shared by the structure FMU (elastic rows) and the monolithic solver (all rows).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "flexflight/structure/modal_model.hpp"
+
+namespace flexflight::structure {
+
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d s;
+  s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return s;
+}
+
+class ModalIntegrals {
+ public:
+  // n_modes: the first n modes of the model are used. origin: O_b in the model's frame (the
+  // nodes are taken relative to it). Requires lumped masses.
+  ModalIntegrals(const ModalModel& model, int n_modes, const Eigen::Vector3d& origin = Eigen::Vector3d::Zero(),
+                 double stiffness_scale = 1.0);
+
+  int n() const { return n_; }
+  double mass = 0.0;
+  Eigen::Vector3d s0 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J0 = Eigen::Matrix3d::Zero();
+  Eigen::MatrixXd S1, S2;          // 3 x n
+  Eigen::VectorXd Me, Ke, Ce;      // diagonal modal mass, stiffness, damping (2 zeta omega M)
+  std::array<Eigen::MatrixXd, 9> N;  // N[3a+b]
+  std::array<Eigen::VectorXd, 9> P;  // P[3a+b]
+  std::array<Eigen::MatrixXd, 3> H;
+
+  Eigen::Vector3d s(const Eigen::VectorXd& eta) const { return s0 + S1 * eta; }
+  Eigen::MatrixXd X2(const Eigen::VectorXd& eta) const;
+  Eigen::Matrix3d dJ(const Eigen::VectorXd& eta) const;  // J(eta) - J0
+  Eigen::Matrix3d J(const Eigen::VectorXd& eta) const { return J0 + dJ(eta); }
+  // d/dt dJ along eta_dot.
+  Eigen::Matrix3d dJdot(const Eigen::VectorXd& eta, const Eigen::VectorXd& eta_dot) const;
+  Eigen::MatrixXd G(const Eigen::Vector3d& w) const;      // sum m Phi^T w~ Phi (n x n, skew)
+  Eigen::MatrixXd Ncf(const Eigen::Vector3d& w) const;    // sum m Phi^T w~ w~ Phi (n x n)
+  Eigen::VectorXd ccf(const Eigen::Vector3d& w) const;    // sum m Phi^T w~ w~ rho (n)
+  // The undeformed-structure damping/stiffness update: ratios zeta (per mode).
+  void setDamping(const Eigen::VectorXd& zeta);
+
+ private:
+  int n_ = 0;
+};
+
+}  // namespace flexflight::structure
