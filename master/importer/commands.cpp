@@ -319,12 +319,14 @@ int runCheck(const std::string& fmuPath, std::ostream& out, std::ostream& err) {
     }
     if (md) {
       auto v = checkRules(*md);
-      if (v.empty())
-        c.pass("FMI 2.0 rules: " + std::to_string(md->variables.size()) + " variables, ModelStructure, units, types");
-      else {
-        c.fail("FMI 2.0 rules (" + std::to_string(v.size()) + (v.size() == 1 ? " violation)" : " violations)"));
-        for (const auto& x : v) out << "  " << x.toString(md->fileName) << '\n';
-      }
+      std::size_t errors = 0;
+      for (const auto& x : v) errors += x.warning ? 0 : 1;
+      if (errors == 0)
+        c.pass("FMI 2.0 rules: " + std::to_string(md->variables.size()) + " variables, ModelStructure, units, types" +
+               (v.empty() ? "" : " (" + std::to_string(v.size()) + (v.size() == 1 ? " warning)" : " warnings)")));
+      else
+        c.fail("FMI 2.0 rules (" + std::to_string(errors) + (errors == 1 ? " violation)" : " violations)"));
+      for (const auto& x : v) out << "  " << x.toString(md->fileName) << '\n';
     }
 
     // (3) load and resolve; (4)-(6) run

@@ -22,7 +22,7 @@
 namespace flexflight::master {
 
 std::string Violation::toString(const std::string& file) const {
-  std::string s = file + ":" + std::to_string(line) + ": ";
+  std::string s = file + ":" + std::to_string(line) + ": " + (warning ? "warning: " : "");
   if (!subject.empty()) s += subject + ": ";
   return s + what;
 }
@@ -208,7 +208,7 @@ class RuleChecker {
   std::vector<Violation> out_;
   std::set<unsigned> states_;  // 1-based indices of continuous states (targets of listed derivatives)
 
-  void add(int line, const std::string& subject, const std::string& what) { out_.push_back({line, subject, what}); }
+  void add(int line, const std::string& subject, const std::string& what) { out_.push_back({line, subject, what, false}); }
 
   std::string describe(unsigned index) const {
     const ModelVariable* v = md_.at(index);
@@ -594,6 +594,14 @@ class RuleChecker {
           ok = ok || k->initial == Initial::exact;
         else
           ok = ok || states_.count(d) > 0;
+        if (!ok && !initialUnknowns && k->causality == Causality::parameter) {
+          add(u.line, subject,
+              v->name + " depends on " + describe(d) +
+                  ", a parameter: FMI 2.0 section 2.2.8 lists only inputs, continuous states and the "
+                  "independent variable as knowns");
+          out_.back().warning = true;
+          continue;
+        }
         if (!ok)
           add(u.line, subject,
               v->name + " depends on " + describe(d) + ", which is not " +

@@ -12,3 +12,12 @@ add_test(NAME fmu_archive_checker_catches_leaks
          COMMAND ${CMAKE_COMMAND} -E env
                  sh -c "${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_leaky_fmu.py leaky.fmu && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_fmu_archive.py --expect-failure leaky.fmu"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Every packaged FMU passes the bundled compliance check (schema, prose rules, load, step, state).
+if(TARGET flexflight)
+  foreach(f ${fmus})
+    get_target_property(dir ${f}_fmu LIBRARY_OUTPUT_DIRECTORY)
+    get_filename_component(dir ${dir}/../../.. ABSOLUTE)
+    add_test(NAME fmu_check_${f} COMMAND flexflight check ${dir}/${f}.fmu)
+  endforeach()
+endif()

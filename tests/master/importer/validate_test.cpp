@@ -148,3 +148,29 @@ TEST(Rules, FlightModelDescriptionPassesSchemaAndRules) {
   EXPECT_TRUE(v.empty()) << joined(v, md.fileName);
   EXPECT_GT(md.variables.size(), 20u);
 }
+
+// The Reference-FMUs list parameters among a derivative's dependencies, which FMI 2.0 section
+// 2.2.8 does not name as knowns: a warning that does not fail the check (a local there is still
+// a violation: rules/dependency_on_local.xml).
+TEST(Rules, DependencyOnParameterIsAWarning) {
+  auto xml = [](const char* variability) {
+    return std::string(
+               "<?xml version=\"1.0\"?>\n<fmiModelDescription fmiVersion=\"2.0\" modelName=\"t\" "
+               "guid=\"{00000000-0000-0000-0000-000000000001}\">\n<CoSimulation modelIdentifier=\"t\"/>\n"
+               "<ModelVariables>\n<ScalarVariable name=\"y\" valueReference=\"1\" causality=\"output\"><Real/>"
+               "</ScalarVariable>\n<ScalarVariable name=\"g\" valueReference=\"2\" causality=\"parameter\" "
+               "variability=\"") +
+           variability +
+           "\"><Real start=\"9.81\"/></ScalarVariable>\n</ModelVariables>\n<ModelStructure>\n<Outputs>\n"
+           "<Unknown index=\"1\" dependencies=\"2\"/>\n</Outputs>\n<InitialUnknowns>\n<Unknown index=\"1\" "
+           "dependencies=\"2\"/>\n</InitialUnknowns>\n</ModelStructure>\n</fmiModelDescription>\n";
+  };
+  const auto tunable = ffm::checkRules(ffm::parseModelDescriptionString(xml("tunable"), "tunable.xml"));
+  ASSERT_EQ(tunable.size(), 1u) << joined(tunable, "tunable.xml");
+  EXPECT_TRUE(tunable[0].warning);
+  EXPECT_EQ(tunable[0].line, 10);
+  EXPECT_NE(tunable[0].what.find("a parameter"), std::string::npos) << tunable[0].what;
+  const auto fixed = ffm::checkRules(ffm::parseModelDescriptionString(xml("fixed"), "fixed.xml"));
+  ASSERT_EQ(fixed.size(), 1u) << joined(fixed, "fixed.xml");
+  EXPECT_TRUE(fixed[0].warning);
+}

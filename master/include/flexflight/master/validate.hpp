@@ -15,6 +15,9 @@ struct Violation {
   int line = 0;
   std::string subject;
   std::string what;
+  // A deviation that common tools accept and that cannot mislead an importer (e.g. a dependency
+  // on a tunable parameter, as the Reference-FMUs list): reported, but the check still passes.
+  bool warning = false;
   // "<file>:<line>: <subject>: <what>"
   std::string toString(const std::string& file) const;
 };
