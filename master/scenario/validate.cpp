@@ -2,6 +2,7 @@
 #include <map>
 
 #include "flexflight/master/error.hpp"
+#include "flexflight/master/model_description.hpp"
 #include "flexflight/master/scenario.hpp"
 
 namespace flexflight::master {
@@ -23,30 +24,8 @@ const VariableDescription& need(const ComponentVariables& all, const std::string
   return *v;
 }
 
-const char* typeName(VarType t) {
-  switch (t) {
-    case VarType::Real: return "Real";
-    case VarType::Integer: return "Integer";
-    case VarType::Boolean: return "Boolean";
-    case VarType::String: return "String";
-  }
-  return "?";
-}
-
-const char* causalityName(Causality c) {
-  switch (c) {
-    case Causality::parameter: return "parameter";
-    case Causality::calculatedParameter: return "calculatedParameter";
-    case Causality::input: return "input";
-    case Causality::output: return "output";
-    case Causality::local: return "local";
-    case Causality::independent: return "independent";
-  }
-  return "?";
-}
-
 std::string article(Causality c) {
-  const std::string s = causalityName(c);
+  const std::string s = toString(c);
   return (s[0] == 'i' || s[0] == 'o' ? "an " : "a ") + s;
 }
 
@@ -62,13 +41,13 @@ void validateScenario(const Scenario& sc, const ComponentVariables& all) {
   for (const auto& c : sc.components) {
     for (const auto& d : c.connectors) {
       const auto& v = need(all, c.name, d.name, d.where, "connector '" + d.name + "': ");
-      const std::string kind = causalityName(v.causality);
+      const std::string kind = toString(v.causality);
       const bool kindOk = d.kind == kind || (d.kind == "inout" && (v.causality == Causality::input || v.causality == Causality::output));
       if (!kindOk)
         fail(d.where, "connector " + c.name + "." + d.name + " is declared kind=\"" + d.kind + "\" but the FMU declares it " + kind);
       if (d.type && *d.type != v.type)
-        fail(d.where, "connector " + c.name + "." + d.name + " is declared " + typeName(*d.type) + " but the FMU declares it " +
-                          typeName(v.type));
+        fail(d.where, "connector " + c.name + "." + d.name + " is declared " + toString(*d.type) + " but the FMU declares it " +
+                          toString(v.type));
     }
     for (const auto& p : c.parameters) {
       const auto& v = need(all, c.name, p.variable, p.where, "parameter binding '" + p.variable + "': ");
@@ -78,7 +57,7 @@ void validateScenario(const Scenario& sc, const ComponentVariables& all) {
                           "; only parameters and inputs can be set");
       if (v.variability == Variability::constant) fail(p.where, "parameter binding " + ref + ": the variable is a constant");
       if (v.type != p.type)
-        fail(p.where, "parameter binding " + ref + ": value is ssv:" + typeName(p.type) + " but the variable is " + typeName(v.type));
+        fail(p.where, "parameter binding " + ref + ": value is ssv:" + toString(p.type) + " but the variable is " + toString(v.type));
     }
   }
 
@@ -95,8 +74,8 @@ void validateScenario(const Scenario& sc, const ComponentVariables& all) {
       fail(k.where, ctx + k.endElement + "." + k.endConnector + " is " + article(to.causality) +
                         ", not an input; a connection must end at an input");
     if (from.type != to.type)
-      fail(k.where, ctx + "type mismatch: " + k.startElement + "." + k.startConnector + " is " + typeName(from.type) + ", " +
-                        k.endElement + "." + k.endConnector + " is " + typeName(to.type));
+      fail(k.where, ctx + "type mismatch: " + k.startElement + "." + k.startConnector + " is " + toString(from.type) + ", " +
+                        k.endElement + "." + k.endConnector + " is " + toString(to.type));
     const std::string dst = k.endElement + "." + k.endConnector;
     auto [it, fresh] = inputSource.emplace(dst, &k);
     if (!fresh) fail(k.where, ctx + "input " + dst + " is already connected at line " + std::to_string(it->second->where.line));
