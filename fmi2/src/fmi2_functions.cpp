@@ -18,6 +18,7 @@
 
 #include "fmi2/fmi2Functions.h"
 #include "fmi2/slave.hpp"
+#include "names.hpp"
 
 namespace ff = flexflight::fmi2;
 
@@ -66,17 +67,6 @@ const char* stateName(State s) {
   return "?";
 }
 
-const char* causalityName(ff::Causality c) {
-  switch (c) {
-    case ff::Causality::parameter: return "parameter";
-    case ff::Causality::calculatedParameter: return "calculatedParameter";
-    case ff::Causality::input: return "input";
-    case ff::Causality::output: return "output";
-    case ff::Causality::local: return "local";
-    case ff::Causality::independent: return "independent";
-  }
-  return "?";
-}
 
 // A complete snapshot: framework state, every bound variable, the model's internal state.
 struct Snapshot {
@@ -147,15 +137,6 @@ const ff::VariableInfo* lookup(fmi2ValueReference vr, ff::Type type) {
   return nullptr;
 }
 
-const char* typeName(ff::Type t) {
-  switch (t) {
-    case ff::Type::Real: return "Real";
-    case ff::Type::Integer: return "Integer";
-    case ff::Type::Boolean: return "Boolean";
-    case ff::Type::String: return "String";
-  }
-  return "?";
-}
 
 // Runs f, mapping exceptions to FMI statuses; a failure inside the model moves to `onError`.
 template <class F>
@@ -250,12 +231,12 @@ std::string setRule(const Instance* inst, const ff::VariableInfo& v) {
   if (beforeInit) {
     if (v.causality == ff::Causality::input) return {};
     if (v.initial == ff::Initial::exact || v.initial == ff::Initial::approx) return {};
-    return std::string("is a calculated ") + causalityName(v.causality) + " and cannot be set";
+    return std::string("is a calculated ") + ff::toString(v.causality) + " and cannot be set";
   }
   if (v.causality == ff::Causality::input) return {};
   if (v.causality == ff::Causality::parameter && v.variability == ff::Variability::tunable) return {};
   if (v.causality == ff::Causality::parameter) return "is a fixed parameter and cannot be set after initialization";
-  return std::string("is a ") + causalityName(v.causality) + " and cannot be set after initialization";
+  return std::string("is a ") + ff::toString(v.causality) + " and cannot be set after initialization";
 }
 
 template <class T>
@@ -271,7 +252,7 @@ fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi
   for (size_t i = 0; i < nvr; ++i) {
     const ff::VariableInfo* v = lookup(vr[i], type);
     if (!v) {
-      inst->error(std::string(call) + ": no " + typeName(type) + " variable has valueReference " +
+      inst->error(std::string(call) + ": no " + ff::toString(type) + " variable has valueReference " +
                   std::to_string(vr[i]));
       return fmi2Error;
     }
@@ -337,7 +318,7 @@ fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi
   const auto& b = inst->model->bindings();
   for (size_t i = 0; i < nvr; ++i) {
     if (!lookup(vr[i], type)) {
-      inst->error(std::string(call) + ": no " + typeName(type) + " variable has valueReference " +
+      inst->error(std::string(call) + ": no " + ff::toString(type) + " variable has valueReference " +
                   std::to_string(vr[i]));
       return fmi2Error;
     }

@@ -1,20 +1,10 @@
 #include <string>
 
 #include "fmi2/slave.hpp"
+#include "names.hpp"
 
 namespace flexflight::fmi2 {
 
-namespace {
-const char* typeName(Type t) {
-  switch (t) {
-    case Type::Real: return "Real";
-    case Type::Integer: return "Integer";
-    case Type::Boolean: return "Boolean";
-    case Type::String: return "String";
-  }
-  return "?";
-}
-}  // namespace
 
 void Model::bindAny(unsigned vr, Type type, void* ptr) {
   // The generated table is the truth: a binding must name a declared variable of the same type.
@@ -23,7 +13,7 @@ void Model::bindAny(unsigned vr, Type type, void* ptr) {
   for (std::size_t i = 0; i < info.nVariables; ++i)
     if (info.variables[i].vr == vr && info.variables[i].type == type) var = &info.variables[i];
   if (!var)
-    throw Error("model binds value reference " + std::to_string(vr) + " as " + typeName(type) +
+    throw Error("model binds value reference " + std::to_string(vr) + " as " + toString(type) +
                 ", but the model description declares no such variable");
   if (bindings_.size() <= vr) bindings_.resize(vr + 1);
   if (bindings_[vr].ptr && bindings_[vr].type == type)
