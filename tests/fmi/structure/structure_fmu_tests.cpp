@@ -1,0 +1,315 @@
+// The structure FMU through the FMI 2.0 C API: free vibration, static deflection, state
+// round trips, bad inputs, the packaged pendulum resource, and one-way coupling against the
+// monolithic rigid-flexible oracle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <iostream>
+#include <cstdarg>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "flexflight/structure/modal_integrals.hpp"
+#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/structure/rigid_flexible.hpp"
+#include "fmi2/fmi2Functions.h"
+#include "structure_variables.hpp"
+
+namespace vr = flexflight::fmu::structure::vr;
+namespace st = flexflight::structure;
+
+namespace {
+
+struct Log {
+  std::vector<std::string> messages;
+  bool contains(const std::string& s) const {
+    for (const auto& m : messages)
+      if (m.find(s) != std::string::npos) return true;
+    return false;
+  }
+  std::string all() const {
+    std::string r;
+    for (const auto& m : messages) r += m + "\n";
+    return r;
+  }
+};
+
+void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status, fmi2String, fmi2String message, ...) {
+  char buf[4096];
+  va_list args;
+  va_start(args, message);
+  std::vsnprintf(buf, sizeof buf, message, args);
+  va_end(args);
+  static_cast<Log*>(env)->messages.emplace_back(buf);
+}
+
+class Fmu {
+ public:
+  explicit Fmu(const std::string& resources = FLEXFLIGHT_STRUCTURE_RESOURCES)
+      : cb_{logger, nullptr, nullptr, nullptr, &log} {
+    const std::string uri = "file://" + resources;
+    c = fmi2Instantiate("structure", fmi2CoSimulation, vr::kGuid, uri.c_str(), &cb_, fmi2False, fmi2True);
+  }
+  ~Fmu() {
+    if (c) fmi2FreeInstance(c);
+  }
+  Fmu(const Fmu&) = delete;
+  Fmu& operator=(const Fmu&) = delete;
+  fmi2Status enter() {
+    EXPECT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+    return fmi2EnterInitializationMode(c);
+  }
+  fmi2Status exit() { return fmi2ExitInitializationMode(c); }
+  void init() {
+    ASSERT_EQ(enter(), fmi2OK);
+    ASSERT_EQ(exit(), fmi2OK) << log.all();
+  }
+  double real(fmi2ValueReference r) {
+    double v = NAN;
+    EXPECT_EQ(fmi2GetReal(c, &r, 1, &v), fmi2OK);
+    return v;
+  }
+  fmi2Status setReal(fmi2ValueReference r, double v) { return fmi2SetReal(c, &r, 1, &v); }
+  fmi2Status setInt(fmi2ValueReference r, int v) { return fmi2SetInteger(c, &r, 1, &v); }
+  fmi2Status setBool(fmi2ValueReference r, bool v) {
+    const fmi2Boolean b = v ? fmi2True : fmi2False;
+    return fmi2SetBoolean(c, &r, 1, &b);
+  }
+  fmi2Status setString(fmi2ValueReference r, const std::string& v) {
+    const char* s = v.c_str();
+    return fmi2SetString(c, &r, 1, &s);
+  }
+  fmi2Status step(double t, double h) { return fmi2DoStep(c, t, h, fmi2True); }
+  std::vector<double> outputs() {
+    std::vector<fmi2ValueReference> r;
+    for (unsigned v = vr::eta_1; v <= vr::monitor_4_dz; ++v) r.push_back(v);
+    std::vector<double> x(r.size());
+    EXPECT_EQ(fmi2GetReal(c, r.data(), r.size(), x.data()), fmi2OK);
+    return x;
+  }
+  Log log;
+
+ private:
+  fmi2CallbackFunctions cb_;
+
+ public:
+  fmi2Component c = nullptr;
+};
+
+// One mode of frequency f (unit modal mass) at a single node.
+std::string oscillatorFile(const std::string& name, double f) {
+  st::ModalModel m;
+  m.node_ids = {7};
+  m.nodes = {Eigen::Vector3d(1, 0, 0)};
+  m.masses = {st::NodalMass{2.0, Eigen::Matrix3d::Zero()}};
+  m.phi = Eigen::MatrixXd::Zero(6, 1);
+  m.phi(2, 0) = 0.5;
+  m.frequency_hz = Eigen::VectorXd::Constant(1, f);
+  m.generalized_mass = Eigen::VectorXd::Constant(1, 1.0);
+  m.generalized_stiffness = Eigen::VectorXd::Constant(1, std::pow(2 * M_PI * f, 2));
+  m.damping_ratio = Eigen::VectorXd::Zero(1);
+  const std::string path = ::testing::TempDir() + "/ffs_" + name + ".modal";
+  st::writeModalModel(m, path);
+  return path;
+}
+}  // namespace
+
+TEST(StructureFmu, FreeVibrationIsCosineOver100Periods) {
+  const double f = 4.0, omega = 2 * M_PI * f, eta0 = 0.01, h = 1.0 / (40 * f);
+  const std::string file = oscillatorFile("osc4", f);
+  for (int substeps : {1, 32}) {
+    Fmu fmu;
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    ASSERT_EQ(fmu.setString(vr::model_file, file), fmi2OK);
+    ASSERT_EQ(fmu.setInt(vr::n_modes, 1), fmi2OK);
+    ASSERT_EQ(fmu.setInt(vr::n_substeps, substeps), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::eta0_1, eta0), fmi2OK);
+    ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    EXPECT_NEAR(fmu.real(vr::frequency_1), f, 1e-12 * f);
+    const std::complex<double> z(0.0, omega * h / substeps);
+    const std::complex<double> R1 = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+    std::complex<double> Rn = 1.0;
+    double errCos = 0, errRk4 = 0;
+    for (int s = 1; s <= 4000; ++s) {
+      ASSERT_EQ(fmu.step((s - 1) * h, h), fmi2OK);
+      for (int k = 0; k < substeps; ++k) Rn *= R1;
+      const double eta = fmu.real(vr::eta_1);
+      errCos = std::max(errCos, std::abs(eta - eta0 * std::cos(omega * s * h)));
+      errRk4 = std::max(errRk4, std::abs(eta - eta0 * Rn.real()));
+    }
+    // Exactly classical RK4 at any sub-step count.
+    EXPECT_LT(errRk4, 1e-10 * eta0) << substeps << " sub-steps";
+    if (substeps == 1) {
+      // RK4 at 40 steps per period: the phase error after 100 periods is the method's, ~3e-3.
+      EXPECT_GT(errCos, 1e-3 * eta0);
+    } else {
+      EXPECT_LT(errCos, 1e-8 * eta0) << substeps << " sub-steps";
+    }
+  }
+}
+
+TEST(StructureFmu, ConstantForceGivesStaticDeflection) {
+  const double f = 2.0, K = std::pow(2 * M_PI * f, 2), Q0 = 3.0;
+  const std::string file = oscillatorFile("osc2", f);
+  for (const char* integ : {"rk4", "bdf"}) {
+    Fmu fmu;
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    ASSERT_EQ(fmu.setString(vr::model_file, file), fmi2OK);
+    ASSERT_EQ(fmu.setInt(vr::n_modes, 1), fmi2OK);
+    ASSERT_EQ(fmu.setString(vr::integrator, integ), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::damping_ratio, 0.3), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::Q_1, Q0), fmi2OK);
+    ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    for (int s = 0; s < 500; ++s) ASSERT_EQ(fmu.step(s * 0.01, 0.01), fmi2OK);  // 10 periods
+    EXPECT_NEAR(fmu.real(vr::eta_1), Q0 / K, 1e-8 * Q0 / K) << integ;
+    EXPECT_NEAR(fmu.real(vr::strain_energy), 0.5 * Q0 * Q0 / K, 1e-7 * 0.5 * Q0 * Q0 / K) << integ;
+    EXPECT_NEAR(fmu.real(vr::eta_ddot_1), 0.0, 1e-7 * Q0) << integ;
+  }
+}
+
+TEST(StructureFmu, PackagedPendulumModelIsTheDefault) {
+  Fmu fmu;
+  fmu.init();
+  // ../shared/data/pendulum/derived_quantities.csv: 8.62182 27.9402 58.2951 99.688 Hz.
+  const double f[] = {8.62182, 27.9402, 58.2951, 99.688};
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(fmu.real(vr::frequency_1 + k), f[k], 2e-3 * f[k]);
+  EXPECT_EQ(fmu.real(vr::frequency_5), 0.0);
+  // Gravity perpendicular to the beam loads the modes: eta_ddot = S1^T g / M at rest.
+  ASSERT_EQ(fmu.setReal(vr::g_body_z, 9.81), fmi2OK);
+  const double a1 = fmu.real(vr::eta_ddot_1);
+  EXPECT_GT(std::abs(a1), 0.1);
+  // Released beam: the static sag under gravity with the hinge held (no rotation) is Q_g / K.
+  const st::ModalModel m = st::readModalModel(std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal");
+  const st::ModalIntegrals I(m, 4);
+  EXPECT_NEAR(a1, I.S1.col(0).dot(Eigen::Vector3d(0, 0, 9.81)) / I.Me(0), 1e-12 * std::abs(a1));
+  // Elastic inertial load at rest: F_el = -S1 eta_ddot.
+  const Eigen::Vector3d Fel(fmu.real(vr::F_el_x), fmu.real(vr::F_el_y), fmu.real(vr::F_el_z));
+  Eigen::VectorXd a(4);
+  for (int k = 0; k < 4; ++k) a(k) = fmu.real(vr::eta_ddot_1 + k);
+  EXPECT_LT((Fel + I.S1 * a).norm(), 1e-12 * Fel.norm());
+}
+
+TEST(StructureFmu, StateRoundTripIsBitwise) {
+  auto setup = [](Fmu& fmu) {
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    ASSERT_EQ(fmu.setInt(vr::n_modes, 4), fmi2OK);
+    ASSERT_EQ(fmu.setInt(vr::monitor_node_1, 41), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::eta_dot0_1, 0.01), fmi2OK);
+    ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    ASSERT_EQ(fmu.setReal(vr::g_body_z, 9.81), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::q, -1.2), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::q_dot, -3.0), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::Q_2, 0.05), fmi2OK);
+  };
+  Fmu a;
+  setup(a);
+  for (int s = 0; s < 10; ++s) ASSERT_EQ(a.step(s * 1e-3, 1e-3), fmi2OK);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
+  std::vector<char> bytes(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
+  auto run = [](Fmu& f) {
+    std::vector<std::vector<double>> out;
+    for (int s = 10; s < 30; ++s) {
+      EXPECT_EQ(f.step(s * 1e-3, 1e-3), fmi2OK);
+      out.push_back(f.outputs());
+    }
+    return out;
+  };
+  const auto first = run(a);
+  EXPECT_NE(first.back()[0], 0.0);
+  EXPECT_NE(first.back()[vr::monitor_1_dz - vr::eta_1], 0.0);
+  ASSERT_EQ(fmi2SetFMUstate(a.c, state), fmi2OK);
+  EXPECT_EQ(run(a), first);  // bitwise
+  // Deserialized into a second instance (same parameters): the same trajectory, bitwise.
+  Fmu b;
+  setup(b);
+  fmi2FMUstate state2 = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &state2), fmi2OK);
+  ASSERT_EQ(fmi2SetFMUstate(b.c, state2), fmi2OK);
+  EXPECT_EQ(run(b), first);
+  fmi2FreeFMUstate(a.c, &state);
+  fmi2FreeFMUstate(b.c, &state2);
+}
+
+TEST(StructureFmu, BadInputsGiveErrorsWithMessages) {
+  {
+    Fmu fmu;
+    fmu.init();
+    EXPECT_EQ(fmu.setReal(vr::Q_1, NAN), fmi2Error);
+    EXPECT_TRUE(fmu.log.contains("Q[1]")) << fmu.log.all();
+  }
+  auto failsAtInit = [](const std::function<void(Fmu&)>& set, const std::string& msg) {
+    Fmu fmu;
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    set(fmu);
+    EXPECT_EQ(fmu.exit(), fmi2Error);
+    EXPECT_TRUE(fmu.log.contains(msg)) << "expected '" << msg << "' in:\n" << fmu.log.all();
+  };
+  failsAtInit([](Fmu& f) { f.setInt(vr::n_modes, 12); }, "'n_modes' = 12 but");
+  failsAtInit([](Fmu& f) { f.setInt(vr::n_modes, 17); }, "'n_modes' = 17 must be in 1..16");
+  failsAtInit([](Fmu& f) { f.setString(vr::model_file, "no_such.modal"); }, "model_file 'no_such.modal' not found");
+  failsAtInit([](Fmu& f) { f.setReal(vr::damping_ratio, -0.01); }, "'damping_ratio' = -0.010000 must be >= 0");
+  failsAtInit([](Fmu& f) { f.setString(vr::integrator, "euler"); }, "'integrator' = 'euler' must be rk4 or bdf");
+  failsAtInit([](Fmu& f) { f.setInt(vr::monitor_node_2, 999); }, "'monitor_node[2]' = 999 is not a node");
+  // A broken model file: the error carries file and line.
+  const std::string bad = ::testing::TempDir() + "/ffs_bad.modal";
+  FILE* fp = std::fopen(bad.c_str(), "w");
+  std::fputs("flexflight-modal 1\nnodes 1\n1 0 0\n", fp);
+  std::fclose(fp);
+  failsAtInit([&](Fmu& f) { f.setString(vr::model_file, bad); }, bad + ":3:");
+}
+
+TEST(StructureFmu, OneWayCouplingReproducesTheMonolithicPendulum) {
+  // Drive the FMU with the rigid motion of the monolithic oracle (linear inputs within each
+  // macro step, as fmi2SetRealInputDerivatives gives): the elastic response agrees.
+  const int n = 4;
+  const st::ModalModel m = st::readModalModel(std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal").truncated(n);
+  const st::ModalIntegrals I(m, n);
+  st::RigidFlexibleSolver oracle(I, st::RigidConstraint::Hinge);
+  Fmu fmu;
+  ASSERT_EQ(fmu.enter(), fmi2OK);
+  ASSERT_EQ(fmu.setInt(vr::n_modes, n), fmi2OK);
+  ASSERT_EQ(fmu.setInt(vr::n_substeps, 10), fmi2OK);
+  ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+  const double H = 1e-3;
+  const int inner = 10;
+  double maxEta = 0, maxErr = 0;
+  auto motion = [&](double out[7]) {
+    Eigen::Vector3d Vd, wd;
+    Eigen::VectorXd ed;
+    oracle.accelerations(oracle.state, Vd, wd, ed);
+    const Eigen::Vector3d gb = oracle.state.q.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+    out[0] = oracle.state.w.y();
+    out[1] = wd.y();
+    out[2] = gb.x();
+    out[3] = gb.z();
+  };
+  const fmi2ValueReference in[4] = {vr::q, vr::q_dot, vr::g_body_x, vr::g_body_z};
+  double u0[7], u1[7];
+  motion(u0);
+  for (int s = 0; s < 600; ++s) {
+    for (int k = 0; k < inner; ++k) oracle.step(H / inner);
+    motion(u1);
+    double du[4];
+    for (int i = 0; i < 4; ++i) du[i] = (u1[i] - u0[i]) / H;
+    ASSERT_EQ(fmi2SetReal(fmu.c, in, 4, u0), fmi2OK);
+    const fmi2Integer order[4] = {1, 1, 1, 1};
+    ASSERT_EQ(fmi2SetRealInputDerivatives(fmu.c, in, 4, order, du), fmi2OK);
+    ASSERT_EQ(fmu.step(s * H, H), fmi2OK);
+    for (int k = 0; k < n; ++k) {
+      const double e = fmu.real(vr::eta_1 + k);
+      maxEta = std::max(maxEta, std::abs(oracle.state.eta(k)));
+      maxErr = std::max(maxErr, std::abs(e - oracle.state.eta(k)));
+    }
+    std::copy(u1, u1 + 7, u0);
+  }
+  std::cout << "one-way coupling: max eta " << maxEta << ", max error " << maxErr << "\n";
+  EXPECT_GT(maxEta, 1e-4);
+  EXPECT_LT(maxErr, 1e-5 * maxEta) << "max |eta| " << maxEta;
+}
