@@ -32,6 +32,7 @@ aero_mesh(stretched stretched.geo)
 aero_mesh(hybrid hybrid.geo)
 aero_mesh(hybrid_bin hybrid.geo BINARY)
 aero_mesh(wedge wedge.geo)
+aero_mesh(bump_1 bump.geo -setnumber h 0.1)
 aero_mesh(tube_50 tube.geo -setnumber N 50)
 aero_mesh(tube_100 tube.geo -setnumber N 100)
 aero_mesh(tube_200 tube.geo -setnumber N 200)
@@ -45,7 +46,8 @@ add_custom_target(aero_test_meshes DEPENDS ${aero_meshes})
 add_executable(aero_unit_tests
   test_mesh.cpp
   test_dual.cpp
-  test_flux.cpp)
+  test_flux.cpp
+  test_conservation.cpp)
 add_executable(aero_flow_tests
   test_wedge.cpp
   test_unsteady.cpp)
