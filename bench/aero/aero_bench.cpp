@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -28,6 +29,12 @@ long rssKiB() {
     f.ignore(1 << 12, '\n');
   }
   return 0;
+}
+// Process CPU time (all threads): on a shared machine it shows the work apart from waiting.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 }  // namespace
 
@@ -85,22 +92,28 @@ int main(int argc, char** argv) {
       s.state() = U0;
       s.startUnsteady();
       s.step(1e-4, 3, 100);  // warm-up
-      // Best of three timed runs: the machine is shared.
-      double per_it = 1e300;
+      // Best of three timed runs (wall clock): the machine is shared.
+      double per_it = 1e300, cpu_it = 0;
       int inner = 0;
       for (int rep = 0; rep < 3; ++rep) {
         s.state() = U0;
         s.startUnsteady();
+        const double c0 = cpuSeconds();
         const auto a = std::chrono::steady_clock::now();
         const auto r = s.step(1e-4, iters, 100);
         const auto b = std::chrono::steady_clock::now();
-        per_it = std::min(per_it, std::chrono::duration<double>(b - a).count() / r.inner);
+        const double wall = std::chrono::duration<double>(b - a).count() / r.inner;
+        if (wall < per_it) {
+          per_it = wall;
+          cpu_it = (cpuSeconds() - c0) / r.inner;
+        }
         inner = r.inner;
       }
       if (nt == threads.front()) t1 = per_it * nt;
-      std::printf("%-16s threads %d: %d inner its, %.4f s/it, %.3f us/cell, %.3f us/node, efficiency %.0f %%\n",
+      std::printf("%-16s threads %d: %d inner its, %.4f s/it, %.3f us/cell, %.3f us/node, efficiency %.0f %%, "
+                  "CPU %.3f us/cell\n",
                   v.name, nt, inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes,
-                  100.0 * t1 / (per_it * nt));
+                  100.0 * t1 / (per_it * nt), 1e6 * cpu_it / cells);
     }
   }
   return 0;

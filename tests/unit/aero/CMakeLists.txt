@@ -33,6 +33,8 @@ aero_mesh(hybrid hybrid.geo)
 aero_mesh(hybrid_bin hybrid.geo BINARY)
 aero_mesh(wedge wedge.geo)
 aero_mesh(bump_1 bump.geo -setnumber h 0.1)
+aero_mesh(bump_2 bump.geo -setnumber h 0.0707)
+aero_mesh(bump_3 bump.geo -setnumber h 0.05)
 aero_mesh(tube_50 tube.geo -setnumber N 50)
 aero_mesh(tube_100 tube.geo -setnumber N 100)
 aero_mesh(tube_200 tube.geo -setnumber N 200)
@@ -46,11 +48,11 @@ add_custom_target(aero_test_meshes DEPENDS ${aero_meshes})
 add_executable(aero_unit_tests
   test_mesh.cpp
   test_dual.cpp
-  test_flux.cpp
-  test_conservation.cpp)
+  test_flux.cpp)
 add_executable(aero_flow_tests
   test_wedge.cpp
-  test_unsteady.cpp)
+  test_unsteady.cpp
+  test_conservation.cpp)
 foreach(t aero_unit_tests aero_flow_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)

@@ -1,5 +1,5 @@
-// Subsonic channel with a smooth Gaussian bump y = 0.0625 exp(-25 x^2) on the lower wall,
-// one layer of prisms in z. -setnumber h <size>
+// Subsonic flow over a smooth Gaussian bump y = 0.0625 exp(-25 x^2) on a wall, far field
+// above (a closed channel would trap transverse acoustic waves), one layer of prisms in z. -setnumber h <size>
 If (!Exists(h))
   h = 0.1;
 EndIf
@@ -17,7 +17,8 @@ Curve Loop(1) = {1, 2, 3, 4};
 Plane Surface(1) = {1};
 v[] = Extrude {0, 0, h} { Surface{1}; Layers{1}; Recombine; };
 Physical Surface("symmetry") = {1, v[0]};
-Physical Surface("wall") = {v[2], v[4]};
+Physical Surface("wall") = {v[2]};
+Physical Surface("top") = {v[4]};
 Physical Surface("outlet") = {v[3]};
 Physical Surface("inlet") = {v[5]};
 Physical Volume("fluid") = {v[1]};
