@@ -202,3 +202,41 @@ Solver::StepResult Solver::step(double dt, int max_inner, double orders) {
 }
 
 }  // namespace flexflight::aero
+
+namespace flexflight::aero {
+
+Solver::TimeState Solver::saveState() const {
+  TimeState st;
+  st.U = U_;
+  st.U_n = U_n_;
+  st.U_nm1 = U_nm1_;
+  st.vol_n = vol_n_;
+  st.vol_nm1 = vol_nm1_;
+  st.xyz = dual_.xyz;
+  st.vg_n = dual_.vg_n;
+  st.bv_vg_n = dual_.bv_vg_n;
+  st.time = time_;
+  st.dt_prev = dt_prev_;
+  st.n_steps = n_steps_;
+  return st;
+}
+
+void Solver::loadState(const TimeState& st) {
+  if (st.U.size() != U_.size() || st.xyz.size() != dual_.xyz.size())
+    throw std::invalid_argument("loadState: state of a different mesh (" + std::to_string(st.U.size() / 5) +
+                                " nodes, this solver has " + std::to_string(dual_.n_nodes) + ")");
+  if (st.xyz != dual_.xyz) setNodePositions(st.xyz);
+  U_ = st.U;
+  U_n_ = st.U_n;
+  U_nm1_ = st.U_nm1;
+  vol_n_ = st.vol_n;
+  vol_nm1_ = st.vol_nm1;
+  dual_.vg_n = st.vg_n;
+  dual_.bv_vg_n = st.bv_vg_n;
+  time_ = st.time;
+  dt_prev_ = st.dt_prev;
+  n_steps_ = st.n_steps;
+  if (Rt_.size() != U_.size()) Rt_.assign(U_.size(), 0.0);
+}
+
+}  // namespace flexflight::aero

@@ -223,3 +223,26 @@ TEST(AeroLoads, UniformPressureOnAFlatFace) {
     EXPECT_NEAR(all.moment[k], 0, 1e-9);
   }
 }
+
+TEST(AeroState, SaveAndRestoreIsBitwise) {
+  Solver s = tube("tube_50.msh", 2, true);
+  s.initialize([](const Vec3& x, double* W) {
+    W[0] = x[0] < 0.5 ? 1.0 : 0.125;
+    W[1] = W[2] = W[3] = 0;
+    W[4] = x[0] < 0.5 ? 1.0 : 0.1;
+  });
+  s.startUnsteady();
+  for (int k = 0; k < 3; ++k) s.step(0.004, 10, 3);
+  const Solver::TimeState saved = s.saveState();
+  s.step(0.004, 10, 3);
+  s.step(0.002, 10, 3);  // variable step: BDF2 coefficients depend on dt_prev
+  const std::vector<double> U1 = s.state();
+  const double t1 = s.time();
+  s.loadState(saved);
+  EXPECT_EQ(s.time(), saved.time);
+  s.step(0.004, 10, 3);
+  s.step(0.002, 10, 3);
+  EXPECT_EQ(s.time(), t1);
+  ASSERT_EQ(s.state().size(), U1.size());
+  for (std::size_t k = 0; k < U1.size(); ++k) ASSERT_EQ(s.state()[k], U1[k]) << k;
+}

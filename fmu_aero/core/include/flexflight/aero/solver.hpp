@@ -120,6 +120,16 @@ class Solver {
 
   Loads loads(const std::vector<std::string>& markers, const Vec3& ref_point, double p_ref) const;
 
+  /// Everything that evolves in time (for FMU state get/set and implicit-coupling rollback).
+  struct TimeState {
+    std::vector<double> U, U_n, U_nm1, vol_n, vol_nm1, xyz, vg_n, bv_vg_n;
+    double time = 0, dt_prev = 0;
+    int n_steps = 0;
+  };
+  TimeState saveState() const;
+  /// Restores a saved state bitwise (node positions and grid velocities included).
+  void loadState(const TimeState& st);
+
   const Mesh& mesh() const { return mesh_; }
   const DualMesh& dual() const { return dual_; }
   DualMesh& dual() { return dual_; }
