@@ -93,13 +93,16 @@ ElasticDynamics::~ElasticDynamics() = default;
 
 void ElasticDynamics::updateCoefficients(const RigidMotion& m) const {
   if (cacheValid_ && m == cached_) return;
+  const int n = I_.n();
   const auto& Im = invMe_.asDiagonal();
-  Ae_ = I_.G(m.w_dot) + I_.Ncf(m.w);
-  Ae_.diagonal() += I_.Ke;
-  Ae_ = Im * Ae_;
-  Ad_ = 2.0 * I_.G(m.w);
-  Ad_.diagonal() += I_.Ce;
-  Ad_ = Im * Ad_;
+  // A = M^-1 [K + G(w_dot) + N(w),  C + 2 G(w)] acting on y = [eta; eta_dot].
+  A_.resize(n, 2 * n);
+  Eigen::MatrixXd Ae = I_.G(m.w_dot) + I_.Ncf(m.w);
+  Ae.diagonal() += I_.Ke;
+  Eigen::MatrixXd Ad = 2.0 * I_.G(m.w);
+  Ad.diagonal() += I_.Ce;
+  A_.leftCols(n) = Im * Ae;
+  A_.rightCols(n) = Im * Ad;
   f0_ = I_.S1.transpose() * (m.g - m.V_dot - m.w.cross(m.V)) - I_.S2.transpose() * m.w_dot - I_.ccf(m.w);
   f0_ = f0_.cwiseProduct(invMe_);
   cached_ = m;
@@ -108,7 +111,8 @@ void ElasticDynamics::updateCoefficients(const RigidMotion& m) const {
 
 Eigen::VectorXd ElasticDynamics::acceleration(const RigidMotion& m, const Eigen::VectorXd& Q) const {
   updateCoefficients(m);
-  return f0_ + Q.cwiseProduct(invMe_) - Ae_ * eta - Ad_ * eta_dot;
+  const int n = I_.n();
+  return f0_ + Q.cwiseProduct(invMe_) - A_.leftCols(n) * eta - A_.rightCols(n) * eta_dot;
 }
 
 void ElasticDynamics::rhs(double t, const double* y, double* ydot) {
@@ -117,12 +121,11 @@ void ElasticDynamics::rhs(double t, const double* y, double* ydot) {
   RigidMotion m;
   (*inputs_)(t, m, Q_);
   updateCoefficients(m);
-  Eigen::Map<const Eigen::VectorXd> e(y, n), ed(y + n, n);
+  Eigen::Map<const Eigen::VectorXd> yv(y, 2 * n);
   Eigen::Map<Eigen::VectorXd> de(ydot, n), ded(ydot + n, n);
-  de = ed;
+  de = yv.tail(n);
   ded.noalias() = f0_ + Q_.cwiseProduct(invMe_);
-  ded.noalias() -= Ae_ * e;
-  ded.noalias() -= Ad_ * ed;
+  ded.noalias() -= A_ * yv;
 }
 
 void ElasticDynamics::jacobian(double t, double* Jd) {
@@ -133,8 +136,7 @@ void ElasticDynamics::jacobian(double t, double* Jd) {
   Eigen::Map<Eigen::MatrixXd> J(Jd, 2 * n, 2 * n);
   J.setZero();
   J.topRightCorner(n, n).setIdentity();
-  J.bottomLeftCorner(n, n) = -Ae_;
-  J.bottomRightCorner(n, n) = -Ad_;
+  J.bottomRows(n) = -A_;
 }
 
 void ElasticDynamics::step(double t, double h, const ElasticInputs& inputs) {
@@ -150,12 +152,12 @@ void ElasticDynamics::step(double t, double h, const ElasticInputs& inputs) {
   if (integrator_ == ElasticIntegrator::RK4) {
     // SUNDIALS 6.4 ERKStep reuses the last stage as the next step's f(t_n, y_n) when c_s = 1, as
     // if the method were FSAL; for classical RK4 that is wrong (the method drops to second order,
-    // see the test Rk4IsTheClassicalTableau). Re-initialising before each sub-step makes every
-    // step start from a fresh evaluation.
+    // see the test Rk4IsTheClassicalTableau). ERKStepReset before each sub-step (same table,
+    // history cleared) makes every step start from a fresh evaluation.
     const double hs = h / substeps_;
     for (int k = 0; k < substeps_; ++k) {
       const double tk = t + k * hs;
-      check(ERKStepReInit(sun_->erk, rhsCallback, tk, sun_->y), "ERKStepReInit");
+      check(ERKStepReset(sun_->erk, tk, sun_->y), "ERKStepReset");
       check(ERKStepSetFixedStep(sun_->erk, k + 1 == substeps_ ? (t + h) - tk : hs), "ERKStepSetFixedStep");
       flag = ERKStepEvolve(sun_->erk, t + h, sun_->y, &tret, ARK_ONE_STEP);
       check(flag, "ERKStepEvolve");

@@ -322,3 +322,28 @@ TEST(FlexiblePendulum, EnergyStaysZeroWithFourAndEightModes) {
     EXPECT_NEAR(t_vertical, 0.64846, 0.01 * 0.64846) << n << " modes";
   }
 }
+
+TEST(FlexiblePendulum, TipDeformationConvergesWithModesAndTimeStep) {
+  // Tip transverse deformation at t = 0.3 s (docs/validation.md has the full table).
+  const ModalModel all = pendulumModel(8);
+  auto tipAt = [&](int n, double h, double t_end) {
+    const ModalModel m = all.truncated(n);
+    const ModalIntegrals I(m, n);
+    RigidFlexibleSolver s(I, RigidConstraint::Hinge);
+    const long steps = std::lround(t_end / h);
+    for (long k = 0; k < steps; ++k) s.step(h);
+    return m.phi.row(6 * (m.nNodes() - 1) + 2).head(n).dot(s.state.eta);
+  };
+  const double w8 = tipAt(8, 1e-4, 0.3);
+  EXPECT_NEAR(w8, -4.282e-3, 0.005e-3);  // about 4.3 mm, lagging the rotation
+  const double e1 = std::abs(tipAt(1, 1e-4, 0.3) - w8), e2 = std::abs(tipAt(2, 1e-4, 0.3) - w8),
+               e4 = std::abs(tipAt(4, 1e-4, 0.3) - w8);
+  EXPECT_GT(e1, 0.03 * std::abs(w8));   // one mode is 4 % off
+  EXPECT_LT(e4, 0.001 * std::abs(w8));  // four modes within 0.1 %
+  EXPECT_LT(e4, e2);
+  EXPECT_LT(e2, e1);
+  // Time step (4 modes): the differences fall at least 10x per halving (RK4).
+  const double a = tipAt(4, 4e-4, 0.3), b = tipAt(4, 2e-4, 0.3), c = tipAt(4, 1e-4, 0.3);
+  EXPECT_LT(std::abs(b - c), 0.1 * std::abs(a - b));
+  EXPECT_LT(std::abs(a - c), 1e-4 * std::abs(c));
+}

@@ -68,10 +68,10 @@ class ElasticDynamics {
   double rtol_, atol_;
   const ElasticInputs* inputs_ = nullptr;
   long nRhs_ = 0;
-  // Coefficients for the current rigid motion, divided by M_e: eta_ddot = f0 + Q/M - Ae eta - Ad eta_dot.
+  // Coefficients for the current rigid motion, divided by M_e: eta_ddot = f0 + Q/M - A [eta; eta_dot].
   mutable RigidMotion cached_;
   mutable bool cacheValid_ = false;
-  mutable Eigen::MatrixXd Ae_, Ad_;
+  mutable Eigen::MatrixXd A_;
   mutable Eigen::VectorXd f0_;
   Eigen::VectorXd Q_, invMe_;
   struct Sundials;
