@@ -14,6 +14,7 @@
 
 #include "flexflight/structure/modal_integrals.hpp"
 #include "flexflight/structure/modal_model.hpp"
+#include "flexflight/structure/mode_import.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
 #include "fmi2/fmi2Functions.h"
 #include "structure_variables.hpp"
@@ -312,4 +313,43 @@ TEST(StructureFmu, OneWayCouplingReproducesTheMonolithicPendulum) {
   std::cout << "one-way coupling: max eta " << maxEta << ", max error " << maxErr << "\n";
   EXPECT_GT(maxEta, 1e-4);
   EXPECT_LT(maxErr, 1e-5 * maxEta) << "max |eta| " << maxEta;
+}
+
+TEST(StructureFmu, ImportedModesWithoutMassesNeedCouplingOff) {
+  // AGARD 445.6 CSV modes (no node masses): refused with coupling, uncoupled dynamics without.
+  const std::string dir = FLEXFLIGHT_SHARED_DATA "/agard445/";
+  st::CsvModeFiles f;
+  f.shapes = dir + "modes_cupydo_fe_surface_4modes.csv";
+  f.modal = dir + "structural_modes.csv";
+  f.frequency_column = "f_CUPyDO_FE_Hz_derived";
+  f.mass_column = "CUPyDO_modal_mass";
+  f.stiffness_column = "CUPyDO_modal_stiffness";
+  const st::ModalModel m = st::importCsvModes(f).model;
+  const std::string path = ::testing::TempDir() + "/ffs_agard.modal";
+  st::writeModalModel(m, path);
+  {
+    Fmu fmu;
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    ASSERT_EQ(fmu.setString(vr::model_file, path), fmi2OK);
+    EXPECT_EQ(fmu.exit(), fmi2Error);
+    EXPECT_TRUE(fmu.log.contains("no node masses")) << fmu.log.all();
+  }
+  Fmu fmu;
+  ASSERT_EQ(fmu.enter(), fmi2OK);
+  ASSERT_EQ(fmu.setString(vr::model_file, path), fmi2OK);
+  ASSERT_EQ(fmu.setBool(vr::coupling, false), fmi2OK);
+  ASSERT_EQ(fmu.setInt(vr::monitor_node_1, 1054), fmi2OK);
+  ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+  EXPECT_NEAR(fmu.real(vr::frequency_2), 40.351, 5e-3);
+  // Gravity and rigid motion are ignored without coupling; a generalized force deflects mode 1.
+  ASSERT_EQ(fmu.setReal(vr::g_body_z, 9.81), fmi2OK);
+  ASSERT_EQ(fmu.setReal(vr::q, 3.0), fmi2OK);
+  EXPECT_EQ(fmu.real(vr::eta_ddot_1), 0.0);
+  ASSERT_EQ(fmu.setReal(vr::Q_1, 1e-3), fmi2OK);
+  EXPECT_NEAR(fmu.real(vr::eta_ddot_1), 1e-3 / 2.9107e-04, 1e-12);
+  for (int s = 0; s < 100; ++s) ASSERT_EQ(fmu.step(s * 1e-3, 1e-3), fmi2OK);
+  EXPECT_GT(fmu.real(vr::eta_1), 0.0);
+  EXPECT_EQ(fmu.real(vr::F_el_z), 0.0);
+  // Monitored node 1054: its dZ of mode 1 times eta_1 (modes 2-4 unforced).
+  EXPECT_NEAR(fmu.real(vr::monitor_1_dz), 1.998708175960928e-04 * fmu.real(vr::eta_1), 1e-15);
 }
