@@ -37,6 +37,9 @@ ModalIntegrals::ModalIntegrals(const ModalModel& model, int n_modes, const Eigen
   H[0] = N[7] - N[5];
   H[1] = N[2] - N[6];
   H[2] = N[3] - N[1];
+  Nsym_[0] = N[1] + N[3];
+  Nsym_[1] = N[2] + N[6];
+  Nsym_[2] = N[5] + N[7];
   Me = model.generalized_mass.head(n);
   Ke = stiffness_scale * model.generalized_stiffness.head(n);
   setDamping(model.damping_ratio.head(n));
@@ -75,11 +78,14 @@ Eigen::Matrix3d ModalIntegrals::dJdot(const Eigen::VectorXd& eta, const Eigen::V
 Eigen::MatrixXd ModalIntegrals::G(const Eigen::Vector3d& w) const { return w.x() * H[0] + w.y() * H[1] + w.z() * H[2]; }
 
 Eigen::MatrixXd ModalIntegrals::Ncf(const Eigen::Vector3d& w) const {
-  // w~ w~ = w w^T - |w|^2 I.
-  Eigen::MatrixXd r = -w.squaredNorm() * (N[0] + N[4] + N[8]);
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      if (w(a) * w(b) != 0.0) r += w(a) * w(b) * N[3 * a + b];
+  // w~ w~ = w w^T - |w|^2 I: sum_a (w_a^2 - |w|^2) N_aa + sum_{a<b} w_a w_b (N_ab + N_ba).
+  const double w2 = w.squaredNorm();
+  Eigen::MatrixXd r = (w.x() * w.x() - w2) * N[0];
+  r.noalias() += (w.y() * w.y() - w2) * N[4];
+  r.noalias() += (w.z() * w.z() - w2) * N[8];
+  r.noalias() += (w.x() * w.y()) * Nsym_[0];
+  r.noalias() += (w.x() * w.z()) * Nsym_[1];
+  r.noalias() += (w.y() * w.z()) * Nsym_[2];
   return r;
 }
 

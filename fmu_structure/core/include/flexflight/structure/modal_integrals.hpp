@@ -53,6 +53,7 @@ class ModalIntegrals {
 
  private:
   int n_ = 0;
+  std::array<Eigen::MatrixXd, 3> Nsym_;  // N_xy + N_yx, N_xz + N_zx, N_yz + N_zy
 };
 
 }  // namespace flexflight::structure
