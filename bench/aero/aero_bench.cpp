@@ -1,12 +1,13 @@
 // Timed driver: cost of one dual-time inner iteration (residual, second order with
 // least-squares gradients and Venkatakrishnan limiter, Roe flux, plus one LU-SGS forward and
 // backward sweep) per cell and per node, for 1 and 2 threads; memory per cell.
-// usage: aero_bench <mesh.msh> [iterations=20] [threads...=1 2]
+// usage: aero_bench <mesh.msh> [iterations=20] [threads...=1 2]; env AERO_BENCH_VARIANTS
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <string>
@@ -83,7 +84,10 @@ int main(int argc, char** argv) {
   const Variant variants[] = {{"gather+levels", EdgeLoop::Gather, SweepParallel::Levels},
                               {"coloured+levels", EdgeLoop::Coloured, SweepParallel::Levels},
                               {"gather+blocks", EdgeLoop::Gather, SweepParallel::Blocks}};
+  // AERO_BENCH_VARIANTS=gather+blocks,... restricts the variants (large meshes).
+  const char* only = std::getenv("AERO_BENCH_VARIANTS");
   for (const Variant& v : variants) {
+    if (only && !std::strstr(only, v.name)) continue;
     s.options().edge_loop = v.edges;
     s.options().sweep_parallel = v.sweep;
     double t1 = 0;
