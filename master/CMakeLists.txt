@@ -1,7 +1,7 @@
 # The bundled co-simulation master: importer (FMU unzip/parse/validate/load), scenario reader,
 # coupling algorithms and the flexflight CLI. Parts not yet written are skipped.
 add_subdirectory(importer)
-foreach(d scenario algorithms app)
+foreach(d scenario algorithms sweep flutter app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

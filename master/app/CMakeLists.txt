@@ -6,7 +6,7 @@ target_compile_definitions(flexflight_run PRIVATE
   FLEXFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLEXFLIGHT_DEFAULT_FMU_DIR="${FLEXFLIGHT_FMU_DIR}")
 
-add_executable(flexflight main.cpp)
-target_link_libraries(flexflight PRIVATE flexflight_run)
+add_executable(flexflight main.cpp sweep_cmd.cpp flutter_cmd.cpp)
+target_link_libraries(flexflight PRIVATE flexflight_run flexflight_sweep flexflight_flutter)
 target_compile_definitions(flexflight PRIVATE FLEXFLIGHT_VERSION="${PROJECT_VERSION}")
 set_target_properties(flexflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

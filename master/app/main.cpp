@@ -17,6 +17,11 @@
 #define FLEXFLIGHT_HAVE_COMMANDS 1
 #endif
 
+namespace flexflight::app {
+int sweepCommand(const std::vector<std::string>& args);    // sweep_cmd.cpp
+int flutterCommand(const std::vector<std::string>& args);  // flutter_cmd.cpp
+}  // namespace flexflight::app
+
 namespace {
 
 constexpr const char* kUsage =
@@ -26,6 +31,8 @@ constexpr const char* kUsage =
     "  run SCENARIO.ssd   run an SSP 1.0 scenario, write DIR/results.csv (and results.png)\n"
     "  info FMU           list an FMU's variables and capabilities\n"
     "  check FMU          validate an FMU (schema, rules, load, instantiate, one step)\n"
+    "  sweep SCENARIO     run a grid of parameter values in parallel, collect one table\n"
+    "  flutter CONFIG     find the flutter boundary (damping vs flow speed) of a scenario\n"
     "\n"
     "`flexflight <command> --help` describes each command; docs/scenarios.md the scenario format.\n";
 
@@ -160,6 +167,8 @@ int main(int argc, char** argv) {
   if (cmd == "run") return runCommand(rest);
   if (cmd == "info") return fmuCommand(cmd, rest, kInfoUsage);
   if (cmd == "check") return fmuCommand(cmd, rest, kCheckUsage);
+  if (cmd == "sweep") return flexflight::app::sweepCommand(rest);
+  if (cmd == "flutter") return flexflight::app::flutterCommand(rest);
   if (cmd[0] == '-') return usageError("unknown option '" + cmd + "'", kUsage);
   return usageError("unknown command '" + cmd + "'", kUsage);
 }
