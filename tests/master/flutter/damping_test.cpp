@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <stdexcept>
 
@@ -52,6 +53,8 @@ const Mode& nearest(const std::vector<Mode>& fit, const TrueMode& m) {
 }
 
 void expectMode(const Mode& fit, const TrueMode& m, double zetaRel = 0.02, double freqRel = 0.005) {
+  std::cout << "  zeta " << m.zeta << " f " << m.fHz << " Hz: zeta error " << (fit.zeta - m.zeta) / std::abs(m.zeta) * 100
+            << " %, omega_n error " << (fit.omegaN - m.omegaN()) / m.omegaN() * 100 << " %\n";
   EXPECT_NEAR(fit.zeta, m.zeta, zetaRel * std::abs(m.zeta)) << "f = " << m.fHz << " Hz";
   EXPECT_NEAR(fit.omegaN, m.omegaN(), freqRel * m.omegaN());
   EXPECT_NEAR(fit.omegaD, m.omegaD(), freqRel * m.omegaD());
