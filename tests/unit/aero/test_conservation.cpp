@@ -13,8 +13,9 @@ namespace {
 std::string meshPath(const std::string& name) { return std::string(AERO_MESH_DIR) + "/" + name; }
 
 
-Solver bump(const std::string& mesh) {
+Solver bump(const std::string& mesh, double M = 0.5, FluxScheme flux = FluxScheme::Roe) {
   SolverOptions opt;
+  opt.flux = flux;
   opt.limiter = false;  // smooth flow
   opt.cfl = 10;
   opt.cfl_max = 1e3;
@@ -22,7 +23,7 @@ Solver bump(const std::string& mesh) {
   FreeStream inf;
   inf.rho = 1;
   inf.p = 1 / 1.4;
-  inf.V = {0.5, 0, 0};
+  inf.V = {M, 0, 0};
   Solver s(readGmsh(meshPath(mesh)), opt, inf);
   for (const char* b : {"inlet", "outlet", "top"}) s.setBoundary(b, BoundaryKind::FarField);
   s.setBoundary("wall", BoundaryKind::SlipWall);
@@ -102,5 +103,17 @@ TEST(AeroConservation, EdgeFluxesTelescopeToRoundOff) {
       scale += std::fabs(R[5 * i + 1 + k]);
     }
     EXPECT_NEAR(mom, L.force[k], 1e-13 * scale) << "momentum component " << k;
+  }
+}
+
+TEST(AeroBump, LowerEndOfTheMachRangeConverges) {
+  // M 0.3 (the lower end required; no low-Mach preconditioning: M <= 0.2 stalls).
+  for (FluxScheme f : {FluxScheme::Roe, FluxScheme::AusmPlusUp}) {
+    Solver s = bump("bump_1.msh", 0.3, f);
+    const auto r = s.solveSteady(1000, 4);
+    std::printf("bump M 0.3 %s: %d iterations to 4 decades\n", f == FluxScheme::Roe ? "Roe" : "AUSM+-up",
+                r.iterations);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(entropyError(s), 2e-3);
   }
 }

@@ -56,7 +56,7 @@ double shockX(const Solver& s, double y0, double p_mid) {
   return NAN;
 }
 
-Solver makeWedge(FluxScheme scheme, SweepParallel sweep = SweepParallel::Levels) {
+Solver makeWedge(FluxScheme scheme, SweepParallel sweep = SweepParallel::Levels, double M = 2.0) {
   SolverOptions opt;
   opt.flux = scheme;
   opt.sweep_parallel = sweep;
@@ -66,7 +66,7 @@ Solver makeWedge(FluxScheme scheme, SweepParallel sweep = SweepParallel::Levels)
   FreeStream inf;
   inf.rho = 1.0;
   inf.p = 1.0 / kGamma;
-  inf.V = {2.0, 0, 0};  // c = 1: M = 2
+  inf.V = {M, 0, 0};  // c = 1
   Solver s(readGmsh(meshPath("wedge.msh")), opt, inf);
   s.setBoundary("inflow", BoundaryKind::SupersonicInflow);
   s.setBoundary("outflow", BoundaryKind::SupersonicOutflow);
@@ -76,8 +76,8 @@ Solver makeWedge(FluxScheme scheme, SweepParallel sweep = SweepParallel::Levels)
   return s;
 }
 
-void checkWedge(Solver& s, double& p_ratio, double& beta_deg) {
-  const double theta = 10 * M_PI / 180, M = 2;
+void checkWedge(Solver& s, double& p_ratio, double& beta_deg, double M = 2.0) {
+  const double theta = 10 * M_PI / 180;
   const double beta = shockAngle(M, theta);
   const double p2 = 1 + 2 * kGamma / (kGamma + 1) * (M * M * std::sin(beta) * std::sin(beta) - 1);
   const double p_inf = s.freeStream().p;
@@ -99,7 +99,8 @@ void checkWedge(Solver& s, double& p_ratio, double& beta_deg) {
   const double p_mid = 0.5 * (1 + p2) * p_inf;
   double sy = 0, sx = 0, syy = 0, sxy = 0;
   int k = 0;
-  for (double y = 0.15; y <= 0.651; y += 0.05) {
+  const double y_max = std::min(0.65, 0.9 * std::tan(beta));  // shock inside x < 1.4
+  for (double y = 0.15; y <= y_max + 1e-9; y += 0.05) {
     const double xs = shockX(s, y, p_mid);
     ASSERT_TRUE(std::isfinite(xs)) << "no shock found at y=" << y;
     sy += y;
@@ -163,4 +164,14 @@ TEST(AeroWedge, BlockParallelSweepsConvergeAsFast) {
   EXPECT_LT(r.iterations, 600);
   double p_ratio = 0, beta = 0;
   checkWedge(s, p_ratio, beta);
+}
+
+TEST(AeroWedge, ExactShockRelationsM25AusmPlusUp) {
+  // Upper end of the required Mach range.
+  Solver s = makeWedge(FluxScheme::AusmPlusUp, SweepParallel::Levels, 2.5);
+  const auto r = s.solveSteady(1500, 6);
+  std::printf("wedge M 2.5 AUSM+-up: %d iterations\n", r.iterations);
+  EXPECT_TRUE(r.converged);
+  double p_ratio = 0, beta = 0;
+  checkWedge(s, p_ratio, beta, 2.5);
 }
