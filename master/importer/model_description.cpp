@@ -7,24 +7,22 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "flexflight/master/error.hpp"
-#include "xml_util.hpp"
+#include "xml/xml.hpp"
 
 namespace flexflight::master {
 
 namespace {
 
-using detail::attr;
-using detail::elementChildren;
-using detail::nameIs;
-using detail::XmlDocPtr;
+using xml::attr;
 
 struct Reader {
   std::string file;
-  const detail::SourceLines& src;
+  const xml::SourceLines& src;
 
   int lineOf(const xmlNode* n) const { return src.startLine(n); }
 
@@ -83,8 +81,8 @@ struct Reader {
     Unit u;
     u.name = str(n, "name");
     u.line = lineOf(n);
-    for (const xmlNode* c : elementChildren(n)) {
-      if (nameIs(c, "BaseUnit")) {
+    for (const xmlNode* c : xml::children(n)) {
+      if (xml::is(c, "BaseUnit")) {
         u.hasBaseUnit = true;
         u.kg = integer(c, "kg", 0);
         u.m = integer(c, "m", 0);
@@ -96,7 +94,7 @@ struct Reader {
         u.rad = integer(c, "rad", 0);
         u.factor = real(c, "factor", 1.0);
         u.offset = real(c, "offset", 0.0);
-      } else if (nameIs(c, "DisplayUnit")) {
+      } else if (xml::is(c, "DisplayUnit")) {
         u.displayUnits.push_back({str(c, "name"), real(c, "factor", 1.0), real(c, "offset", 0.0), lineOf(c)});
       }
     }
@@ -108,7 +106,7 @@ struct Reader {
     t.name = str(n, "name");
     t.description = str(n, "description");
     t.line = lineOf(n);
-    for (const xmlNode* c : elementChildren(n)) {
+    for (const xmlNode* c : xml::children(n)) {
       t.typeElement = reinterpret_cast<const char*>(c->name);
       t.quantity = str(c, "quantity");
       t.unit = str(c, "unit");
@@ -118,8 +116,8 @@ struct Reader {
       t.nominal = attr(c, "nominal");
       t.relativeQuantity = boolean(c, "relativeQuantity", false);
       t.unbounded = boolean(c, "unbounded", false);
-      for (const xmlNode* item : elementChildren(c))
-        if (nameIs(item, "Item"))
+      for (const xmlNode* item : xml::children(c))
+        if (xml::is(item, "Item"))
           t.items.push_back({str(item, "name"), integer(item, "value", 0), str(item, "description"), lineOf(item)});
       break;  // exactly one type element per SimpleType
     }
@@ -167,8 +165,8 @@ struct Reader {
     if (!ok) fail(n, v.name + ": unknown causality \"" + v.causalityText + "\"");
 
     const xmlNode* typeNode = nullptr;
-    for (const xmlNode* c : elementChildren(n))
-      if (!nameIs(c, "Annotations")) {
+    for (const xmlNode* c : xml::children(n))
+      if (!xml::is(c, "Annotations")) {
         typeNode = c;
         break;
       }
@@ -236,8 +234,8 @@ struct Reader {
 
   std::vector<Unknown> unknowns(const xmlNode* list) const {
     std::vector<Unknown> out;
-    for (const xmlNode* c : elementChildren(list)) {
-      if (!nameIs(c, "Unknown")) continue;
+    for (const xmlNode* c : xml::children(list)) {
+      if (!xml::is(c, "Unknown")) continue;
       Unknown u;
       u.line = lineOf(c);
       auto idx = attr(c, "index");
@@ -264,7 +262,7 @@ struct Reader {
   ModelDescription document(const xmlNode* root) const {
     ModelDescription md;
     md.fileName = file;
-    if (!root || !nameIs(root, "fmiModelDescription")) fail(root, "root element is not <fmiModelDescription>");
+    if (!root || !xml::is(root, "fmiModelDescription")) fail(root, "root element is not <fmiModelDescription>");
     md.rootLine = lineOf(root);
     md.fmiVersion = str(root, "fmiVersion");
     md.modelName = str(root, "modelName");
@@ -277,8 +275,8 @@ struct Reader {
     if (auto c = attr(root, "variableNamingConvention")) md.variableNamingConvention = *c;
     md.numberOfEventIndicators = optUnsigned(root, "numberOfEventIndicators");
 
-    for (const xmlNode* e : elementChildren(root)) {
-      if (nameIs(e, "CoSimulation")) {
+    for (const xmlNode* e : xml::children(root)) {
+      if (xml::is(e, "CoSimulation")) {
         CoSimulationCapabilities cs;
         cs.line = lineOf(e);
         cs.modelIdentifier = str(e, "modelIdentifier");
@@ -292,22 +290,22 @@ struct Reader {
         cs.canGetAndSetFMUstate = boolean(e, "canGetAndSetFMUstate", false);
         cs.canSerializeFMUstate = boolean(e, "canSerializeFMUstate", false);
         cs.providesDirectionalDerivative = boolean(e, "providesDirectionalDerivative", false);
-        for (const xmlNode* sf : elementChildren(e))
-          if (nameIs(sf, "SourceFiles"))
-            for (const xmlNode* f : elementChildren(sf)) cs.sourceFiles.push_back(str(f, "name"));
+        for (const xmlNode* sf : xml::children(e))
+          if (xml::is(sf, "SourceFiles"))
+            for (const xmlNode* f : xml::children(sf)) cs.sourceFiles.push_back(str(f, "name"));
         md.coSimulation = cs;
-      } else if (nameIs(e, "ModelExchange")) {
+      } else if (xml::is(e, "ModelExchange")) {
         md.modelExchange = ModelExchangeCapabilities{str(e, "modelIdentifier"), lineOf(e)};
-      } else if (nameIs(e, "UnitDefinitions")) {
-        for (const xmlNode* u : elementChildren(e))
-          if (nameIs(u, "Unit")) md.units.push_back(unit(u));
-      } else if (nameIs(e, "TypeDefinitions")) {
-        for (const xmlNode* t : elementChildren(e))
-          if (nameIs(t, "SimpleType")) md.typeDefinitions.push_back(simpleType(t));
-      } else if (nameIs(e, "LogCategories")) {
-        for (const xmlNode* c : elementChildren(e))
-          if (nameIs(c, "Category")) md.logCategories.push_back({str(c, "name"), str(c, "description"), lineOf(c)});
-      } else if (nameIs(e, "DefaultExperiment")) {
+      } else if (xml::is(e, "UnitDefinitions")) {
+        for (const xmlNode* u : xml::children(e))
+          if (xml::is(u, "Unit")) md.units.push_back(unit(u));
+      } else if (xml::is(e, "TypeDefinitions")) {
+        for (const xmlNode* t : xml::children(e))
+          if (xml::is(t, "SimpleType")) md.typeDefinitions.push_back(simpleType(t));
+      } else if (xml::is(e, "LogCategories")) {
+        for (const xmlNode* c : xml::children(e))
+          if (xml::is(c, "Category")) md.logCategories.push_back({str(c, "name"), str(c, "description"), lineOf(c)});
+      } else if (xml::is(e, "DefaultExperiment")) {
         DefaultExperiment d;
         d.line = lineOf(e);
         d.startTime = optReal(e, "startTime");
@@ -315,18 +313,18 @@ struct Reader {
         d.tolerance = optReal(e, "tolerance");
         d.stepSize = optReal(e, "stepSize");
         md.defaultExperiment = d;
-      } else if (nameIs(e, "ModelVariables")) {
+      } else if (xml::is(e, "ModelVariables")) {
         unsigned index = 0;
-        for (const xmlNode* sv : elementChildren(e))
-          if (nameIs(sv, "ScalarVariable")) md.variables.push_back(variable(sv, ++index));
-      } else if (nameIs(e, "ModelStructure")) {
+        for (const xmlNode* sv : xml::children(e))
+          if (xml::is(sv, "ScalarVariable")) md.variables.push_back(variable(sv, ++index));
+      } else if (xml::is(e, "ModelStructure")) {
         md.modelStructure.line = lineOf(e);
-        for (const xmlNode* l : elementChildren(e)) {
-          if (nameIs(l, "Outputs"))
+        for (const xmlNode* l : xml::children(e)) {
+          if (xml::is(l, "Outputs"))
             md.modelStructure.outputs = unknowns(l);
-          else if (nameIs(l, "Derivatives"))
+          else if (xml::is(l, "Derivatives"))
             md.modelStructure.derivatives = unknowns(l);
-          else if (nameIs(l, "InitialUnknowns"))
+          else if (xml::is(l, "InitialUnknowns"))
             md.modelStructure.initialUnknowns = unknowns(l);
         }
       }
@@ -371,12 +369,12 @@ const ModelVariable* ModelDescription::byValueReference(VarType type, unsigned v
 }
 
 ModelDescription parseModelDescription(const std::string& path) {
-  return parseModelDescriptionString(detail::readTextFile(path), detail::baseName(path));
+  return parseModelDescriptionString(xml::readTextFile(path), std::filesystem::path(path).filename().string());
 }
 
-ModelDescription parseModelDescriptionString(const std::string& xml, const std::string& fileName) {
-  XmlDocPtr doc = detail::readXmlMemory(xml, fileName);
-  const detail::SourceLines src(xml);
+ModelDescription parseModelDescriptionString(const std::string& text, const std::string& fileName) {
+  xml::DocPtr doc = xml::parseMemory(text, fileName);
+  const xml::SourceLines src(text);
   Reader r{fileName, src};
   return r.document(xmlDocGetRootElement(doc.get()));
 }

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "flexflight/master/error.hpp"
-#include "xml_util.hpp"
+#include "xml/xml.hpp"
 
 #ifndef FLEXFLIGHT_SCHEMA_DIR
 #error "FLEXFLIGHT_SCHEMA_DIR must be defined by the build (path of fmi2/schema)"
@@ -46,14 +46,9 @@ struct SchemaValidCtxtDeleter {
   void operator()(xmlSchemaValidCtxt* v) const { xmlSchemaFreeValidCtxt(v); }
 };
 
-std::string trimmed(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
-  return s;
-}
-
 struct Collector {
   std::vector<Violation>* out;
-  const detail::SourceLines* src;  // nullptr: lines as libxml2 reports them
+  const xml::SourceLines* src;  // nullptr: lines as libxml2 reports them
 };
 
 void collect(void* userData, xmlErrorPtr e) {
@@ -65,7 +60,7 @@ void collect(void* userData, xmlErrorPtr e) {
     subject = reinterpret_cast<const char*>(static_cast<xmlNode*>(e->node)->name);
     if (c->src) line = c->src->startLine(line, subject.c_str());
   }
-  std::string what = trimmed(e->message ? e->message : "schema violation");
+  std::string what = xml::messageOf(e, "schema violation");
   // libxml2 starts its messages with "Element 'X': ..."; the subject already names the element.
   if (!subject.empty() && what.rfind("Element '" + subject + "'", 0) == 0) {
     what = what.substr(subject.size() + 10);
@@ -94,7 +89,7 @@ LoadedSchema loadSchema(const std::string& schemaDir) {
   return s;
 }
 
-std::vector<Violation> validateDoc(xmlDoc* doc, const detail::SourceLines& src, const std::string& schemaDir) {
+std::vector<Violation> validateDoc(xmlDoc* doc, const xml::SourceLines& src, const std::string& schemaDir) {
   LoadedSchema s = loadSchema(schemaDir);
   std::vector<Violation> out;
   std::unique_ptr<xmlSchemaValidCtxt, SchemaValidCtxtDeleter> vctxt(xmlSchemaNewValidCtxt(s.schema.get()));
@@ -107,41 +102,20 @@ std::vector<Violation> validateDoc(xmlDoc* doc, const detail::SourceLines& src, 
   return out;
 }
 
-// Malformed XML is a schema failure too (reported, not thrown).
-Violation fromParseError(const Error& e) {
-  // Message form: "<name>:<line>: <what>" or "<name>: <what>".
-  std::string m = e.what();
-  Violation v;
-  v.what = m;
-  auto c1 = m.find(':');
-  if (c1 != std::string::npos) {
-    auto c2 = m.find(':', c1 + 1);
-    if (c2 != std::string::npos) {
-      const std::string num = m.substr(c1 + 1, c2 - c1 - 1);
-      if (!num.empty() && num.find_first_not_of("0123456789") == std::string::npos) {
-        v.line = std::stoi(num);
-        v.what = trimmed(m.substr(c2 + 2 <= m.size() ? c2 + 2 : m.size()));
-        return v;
-      }
-    }
-  }
-  return v;
-}
-
 }  // namespace
 
 std::vector<Violation> validateSchema(const std::string& xmlPath, const std::string& schemaDir) {
-  return validateSchemaString(detail::readTextFile(xmlPath), schemaDir);  // a missing file throws
+  return validateSchemaString(xml::readTextFile(xmlPath), schemaDir);  // a missing file throws
 }
 
-std::vector<Violation> validateSchemaString(const std::string& xml, const std::string& schemaDir) {
-  detail::XmlDocPtr doc;
+std::vector<Violation> validateSchemaString(const std::string& text, const std::string& schemaDir) {
+  xml::DocPtr doc;
   try {
-    doc = detail::readXmlMemory(xml, "modelDescription.xml");
-  } catch (const Error& e) {
-    return {fromParseError(e)};
+    doc = xml::parseMemory(text, "modelDescription.xml");
+  } catch (const xml::ParseError& e) {
+    return {{e.line, "", "malformed XML: " + e.reason}};  // a schema failure too: reported, not thrown
   }
-  return validateDoc(doc.get(), detail::SourceLines(xml), schemaDir);
+  return validateDoc(doc.get(), xml::SourceLines(text), schemaDir);
 }
 
 bool isCIdentifier(const std::string& s) {

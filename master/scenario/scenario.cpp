@@ -8,12 +8,15 @@
 
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/scenario.hpp"
-#include "xml_util.hpp"
+#include "xml/xml.hpp"
 
 namespace fs = std::filesystem;
 
 namespace flexflight::master {
 namespace {
+
+// Scenario messages name the line libxml2 records for an element (where its start tag ends).
+SourceLocation where(const fs::path& file, const xmlNode* n) { return {file.string(), xml::lineOf(n)}; }
 
 [[noreturn]] void fail(const SourceLocation& at, const std::string& what) { throw Error(at.str() + ": " + what); }
 
@@ -59,12 +62,12 @@ std::optional<VarType> sscType(const xmlNode* n, const char* ns) {
 std::vector<ParameterValue> readParameterSet(xmlNode* set, const fs::path& file, const std::string& prefix) {
   std::vector<ParameterValue> out;
   if (!xml::is(set, kSsvNamespace, "ParameterSet"))
-    fail(xml::where(file, set), "expected <ssv:ParameterSet> (namespace " + std::string(kSsvNamespace) +
+    fail(where(file, set), "expected <ssv:ParameterSet> (namespace " + std::string(kSsvNamespace) +
                                     "), found <" + xml::qualifiedName(set) + ">");
   for (xmlNode* params : xml::children(set)) {
     if (!xml::is(params, kSsvNamespace, "Parameters")) continue;
     for (xmlNode* p : xml::children(params)) {
-      const auto at = xml::where(file, p);
+      const auto at = where(file, p);
       if (!xml::is(p, kSsvNamespace, "Parameter")) fail(at, "unexpected <" + xml::qualifiedName(p) + "> in ssv:Parameters");
       ParameterValue pv;
       pv.variable = prefix + required(p, "name", at);
@@ -76,7 +79,7 @@ std::vector<ParameterValue> readParameterSet(xmlNode* set, const fs::path& file,
         if (found) fail(at, "parameter '" + pv.variable + "' has more than one value element");
         found = true;
         pv.type = *t;
-        pv.value = required(v, "value", xml::where(file, v));
+        pv.value = required(v, "value", where(file, v));
         if (*t == VarType::Real) {
           parseReal(pv.value, at, "parameter '" + pv.variable + "'");
         } else if (*t == VarType::Integer) {
@@ -102,7 +105,7 @@ std::vector<ParameterValue> readParameterSet(xmlNode* set, const fs::path& file,
 std::vector<ParameterValue> readBindings(xmlNode* bindings, const fs::path& ssd) {
   std::vector<ParameterValue> out;
   for (xmlNode* b : xml::children(bindings)) {
-    const auto at = xml::where(ssd, b);
+    const auto at = where(ssd, b);
     if (!xml::is(b, kSsdNamespace, "ParameterBinding")) continue;
     const auto type = xml::attr(b, "type");
     if (type && *type != "application/x-ssp-parameter-set")
@@ -111,13 +114,13 @@ std::vector<ParameterValue> readBindings(xmlNode* bindings, const fs::path& ssd)
     if (base && *base != "SSD") fail(at, "sourceBase=\"" + *base + "\" is not supported (only SSD)");
     for (xmlNode* c : xml::children(b))
       if (xml::is(c, kSsdNamespace, "ParameterMapping"))
-        fail(xml::where(ssd, c), "ssd:ParameterMapping is not supported; name the variables directly in the parameter set");
+        fail(where(ssd, c), "ssd:ParameterMapping is not supported; name the variables directly in the parameter set");
     const std::string prefix = xml::attr(b, "prefix").value_or("");
     std::vector<ParameterValue> values;
     if (auto source = xml::attr(b, "source")) {
       const fs::path ssv = ssd.parent_path() / *source;
       if (!fs::exists(ssv)) fail(at, "parameter file not found: " + ssv.string() + " (source=\"" + *source + "\")");
-      auto doc = xml::parseFile(ssv);
+      auto doc = xml::parseFile(ssv.string());
       values = readParameterSet(xmlDocGetRootElement(doc.get()), ssv, prefix);
     } else {
       bool any = false;
@@ -154,7 +157,7 @@ fs::path resolveFmu(const std::string& source, const fs::path& ssd, const Scenar
 
 Component readComponent(xmlNode* n, const fs::path& ssd, const ScenarioOptions& opt) {
   Component c;
-  c.where = xml::where(ssd, n);
+  c.where = where(ssd, n);
   c.name = required(n, "name", c.where);
   if (c.name.find('.') != std::string::npos)
     fail(c.where, "component name '" + c.name + "' contains '.'; use a name without dots");
@@ -167,7 +170,7 @@ Component readComponent(xmlNode* n, const fs::path& ssd, const ScenarioOptions& 
       for (xmlNode* k : xml::children(ch)) {
         if (!xml::is(k, kSsdNamespace, "Connector")) continue;
         ConnectorDecl d;
-        d.where = xml::where(ssd, k);
+        d.where = where(ssd, k);
         d.name = required(k, "name", d.where);
         d.kind = required(k, "kind", d.where);
         static const std::set<std::string> kinds{"input", "output", "parameter", "calculatedParameter", "inout"};
@@ -196,12 +199,12 @@ void findMasterAnnotations(xmlNode* n, std::vector<xmlNode*>& out) {
 
 MasterSettings readMaster(xmlNode* annotation, const fs::path& ssd) {
   MasterSettings m;
-  m.where = xml::where(ssd, annotation);
+  m.where = where(ssd, annotation);
   auto kids = xml::children(annotation);
   if (kids.size() != 1 || xml::localName(kids[0]) != "Master")
     fail(m.where, std::string("annotation ") + kMasterAnnotationType + " must hold exactly one <ff:Master .../> element");
   xmlNode* e = kids[0];
-  m.where = xml::where(ssd, e);
+  m.where = where(ssd, e);
   static const std::set<std::string> known{"algorithm", "stepSize", "outputInterval", "order", "outputs"};
   for (const auto& a : xml::attrNames(e))
     if (!known.count(a))
@@ -243,9 +246,9 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
   if (!fs::exists(ssdFile)) throw Error(ssdFile.string() + ": scenario file not found");
   Scenario sc;
   sc.file = ssdFile;
-  auto doc = xml::parseFile(ssdFile);
+  auto doc = xml::parseFile(ssdFile.string());
   xmlNode* root = xmlDocGetRootElement(doc.get());
-  const auto rootAt = xml::where(ssdFile, root);
+  const auto rootAt = where(ssdFile, root);
   if (!xml::is(root, kSsdNamespace, "SystemStructureDescription"))
     fail(rootAt, "root element is <" + xml::qualifiedName(root) + ">, expected <ssd:SystemStructureDescription> in namespace " +
                      kSsdNamespace);
@@ -256,10 +259,10 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
   xmlNode* system = nullptr;
   for (xmlNode* c : xml::children(root)) {
     if (xml::is(c, kSsdNamespace, "System")) {
-      if (system) fail(xml::where(ssdFile, c), "more than one ssd:System");
+      if (system) fail(where(ssdFile, c), "more than one ssd:System");
       system = c;
     } else if (xml::is(c, kSsdNamespace, "DefaultExperiment")) {
-      sc.experimentWhere = xml::where(ssdFile, c);
+      sc.experimentWhere = where(ssdFile, c);
       if (auto a = xml::attr(c, "startTime")) sc.startTime = parseReal(*a, sc.experimentWhere, "startTime");
       if (auto a = xml::attr(c, "stopTime")) sc.stopTime = parseReal(*a, sc.experimentWhere, "stopTime");
       if (sc.stopTime && *sc.stopTime <= sc.startTime)
@@ -270,7 +273,7 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
 
   std::vector<ParameterValue> systemBindings;
   for (xmlNode* c : xml::children(system)) {
-    const auto at = xml::where(ssdFile, c);
+    const auto at = where(ssdFile, c);
     if (xml::is(c, kSsdNamespace, "Elements")) {
       for (xmlNode* e : xml::children(c)) {
         if (xml::is(e, kSsdNamespace, "Component")) {
@@ -278,14 +281,14 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
           if (sc.find(comp.name)) fail(comp.where, "duplicate component name '" + comp.name + "'");
           sc.components.push_back(std::move(comp));
         } else if (xml::is(e, kSsdNamespace, "System")) {
-          fail(xml::where(ssdFile, e), "nested ssd:System is not supported; flatten the system");
+          fail(where(ssdFile, e), "nested ssd:System is not supported; flatten the system");
         }
       }
     } else if (xml::is(c, kSsdNamespace, "Connections")) {
       for (xmlNode* e : xml::children(c)) {
         if (!xml::is(e, kSsdNamespace, "Connection")) continue;
         Connection k;
-        k.where = xml::where(ssdFile, e);
+        k.where = where(ssdFile, e);
         k.startElement = xml::attr(e, "startElement").value_or("");
         k.endElement = xml::attr(e, "endElement").value_or("");
         k.startConnector = required(e, "startConnector", k.where);
@@ -298,7 +301,7 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
       systemBindings = readBindings(c, ssdFile);
     }
   }
-  if (sc.components.empty()) fail(xml::where(ssdFile, system), "the system has no ssd:Component");
+  if (sc.components.empty()) fail(where(ssdFile, system), "the system has no ssd:Component");
 
   // System-level parameters are named component.variable.
   for (auto& p : systemBindings) {
@@ -319,7 +322,7 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
   std::vector<xmlNode*> annotations;
   findMasterAnnotations(root, annotations);
   if (annotations.size() > 1)
-    fail(xml::where(ssdFile, annotations[1]), std::string("second annotation of type ") + kMasterAnnotationType + " (only one allowed)");
+    fail(where(ssdFile, annotations[1]), std::string("second annotation of type ") + kMasterAnnotationType + " (only one allowed)");
   if (!annotations.empty()) sc.master = readMaster(annotations[0], ssdFile);
 
   if (!sc.master.order.empty()) {
