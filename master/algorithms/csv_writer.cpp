@@ -25,10 +25,36 @@ std::string csvQuoted(const std::string& s) {
 CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns)
     : file_(file), out_(file, std::ios::trunc), columns_(std::move(columns)) {
   if (!out_) throw Error(file.string() + ": cannot open for writing (does the directory exist and is it writable?)");
-  out_ << "time";
-  for (const auto& c : columns_) out_ << ',' << c.header;
-  out_ << '\n';
+  std::string header = "time";
+  for (const auto& c : columns_) header += ',' + c.header;
+  header += '\n';
+  out_ << header;
   out_.flush();
+  bytes_ = header.size();
+}
+
+CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, std::uint64_t bytes,
+                     std::size_t rows)
+    : file_(file), columns_(std::move(columns)), rows_(rows), bytes_(bytes) {
+  std::string header = "time";
+  for (const auto& c : columns_) header += ',' + c.header;
+  {
+    std::ifstream in(file);
+    std::string first;
+    if (!in || !std::getline(in, first))
+      throw Error(file.string() + ": cannot resume: the CSV of the interrupted run is missing or empty");
+    if (first != header) throw Error(file.string() + ": cannot resume: its header differs from the scenario's columns");
+  }
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec || size < bytes)
+    throw Error(file.string() + ": cannot resume: the CSV is shorter (" + std::to_string(size) + " bytes) than at the checkpoint (" +
+                std::to_string(bytes) + " bytes)");
+  std::filesystem::resize_file(file, bytes, ec);
+  if (ec) throw Error(file.string() + ": cannot truncate to the checkpoint's length: " + ec.message());
+  out_.open(file, std::ios::app);
+  if (!out_) throw Error(file.string() + ": cannot open for appending");
+  last_.assign(columns_.size(), 0.0);
 }
 
 void CsvWriter::writeRow(System& system, Ticks t) {
@@ -68,8 +94,10 @@ void CsvWriter::writeRow(System& system, Ticks t) {
       }
     }
   }
-  out_ << line << '\n';
+  line += '\n';
+  out_ << line;
   out_.flush();
+  bytes_ += line.size();
   if (!out_) throw Error(file_.string() + ": write failed (disk full?)");
   ++rows_;
 }

@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <sstream>
 
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/run.hpp"
@@ -37,6 +40,85 @@ SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const st
     r.error = e.what();
   }
   return finish();
+}
+
+}  // namespace flexflight::master
+
+namespace flexflight::master {
+
+SimulationResult simulate(System& system, CouplingEngine& engine, const std::vector<StartValue>& starts,
+                          const SimulationSettings& s, CsvWriter& csv, const std::function<void(const StepPoint&)>& afterStep,
+                          const ResumePoint* resume) {
+  SimulationResult r;
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (s.step <= 0) throw Error("step size must be > 0");
+  if (s.stop <= s.start) throw Error("stop time must be greater than start time");
+  if (s.outputInterval < 0) throw Error("output interval must be >= 0");
+  const CouplingSettings& cs = engine.settings();
+  const Ticks rowEvery = s.outputInterval > 0 ? s.outputInterval : s.step;
+  // Grid points: where steps must land (and checkpoints are taken).
+  const Ticks grid = cs.adaptive ? rowEvery : s.step;
+  const Ticks minStep = cs.minStep ? std::max<Ticks>(1, toTicks(*cs.minStep, "minStep")) : std::max<Ticks>(1, s.step / 1024);
+  const Ticks maxStep = cs.adaptive ? (cs.maxStep ? toTicks(*cs.maxStep, "maxStep") : grid) : s.step;
+  r.tEnd = s.start;
+  try {
+    system.initialize(starts, s.start, s.stop);
+    Ticks t = s.start, hNow = s.step;
+    if (resume) {
+      resume->restore();
+      t = resume->t;
+      hNow = resume->h;
+      r.steps = resume->steps;
+      r.tEnd = t;
+    } else {
+      engine.start(s.start);
+      csv.writeRow(system, s.start);
+    }
+    while (t < s.stop) {
+      // Next grid point after t (exact integer arithmetic: t_k = t_0 + k * grid).
+      const Ticks k = (t - s.start) / grid + 1;
+      const Ticks target = std::min<Ticks>(s.start + k * grid, s.stop);
+      const Ticks h = std::min<Ticks>(hNow, target - t);
+      if (engine.step(t, h) == StepOutcome::discard) {
+        if (h <= minStep) {
+          std::ostringstream m;
+          m.precision(12);
+          m << "component '" << engine.lastDiscarded() << "' at t = " << toSeconds(t) << " s: fmi2DoStep returned fmi2Discard even at the minimum step "
+            << toSeconds(h) << " s (the step was halved after every fmi2Discard, from " << toSeconds(s.step)
+            << " s); see the FMU's message above, or lower minStep in the ff:Master annotation";
+          throw Error(m.str());
+        }
+        hNow = std::max<Ticks>(minStep, h / 2);
+        continue;
+      }
+      if (cs.adaptive) {
+        // Error estimate ~ h^(p+1) with p = extrapolation order + 1 (ZOH: p = 1).
+        const double e = engine.errorEstimate();
+        const double p = cs.extrapolationOrder + 1.0;
+        const double factor = e > 0 ? std::clamp(0.9 * std::pow(e, -1.0 / (p + 1.0)), 0.2, 2.0) : 2.0;
+        if (e > 1.0 && engine.canRollback() && h > minStep) {
+          engine.rollback();
+          hNow = std::max<Ticks>(minStep, static_cast<Ticks>(static_cast<double>(h) * factor));
+          continue;
+        }
+        hNow = std::clamp<Ticks>(static_cast<Ticks>(static_cast<double>(h) * factor), minStep, maxStep);
+      } else if (hNow < s.step) {
+        hNow = std::min<Ticks>(s.step, 2 * h);  // recovered from a discard: grow back
+      }
+      engine.commit(t + h);
+      t += h;
+      r.steps += 1;
+      r.tEnd = t;
+      if ((t - s.start) % rowEvery == 0 || t == s.stop) csv.writeRow(system, t);
+      if (afterStep) afterStep(StepPoint{t, hNow, r.steps, t == target, engine.lastIterations()});
+    }
+    system.terminate();
+  } catch (const Error& e) {
+    r.ok = false;
+    r.error = e.what();
+  }
+  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
 }
 
 }  // namespace flexflight::master

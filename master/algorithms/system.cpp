@@ -60,12 +60,16 @@ System::System(std::vector<Slave*> slavesInOrder, std::vector<Coupling> coupling
   }
 }
 
-bool System::transferInputsOf(std::size_t i) {
+bool System::transferInputsOf(std::size_t i) { return transfer(i, true); }
+
+void System::transferDiscreteInputsOf(std::size_t i) { transfer(i, false); }
+
+bool System::transfer(std::size_t i, bool reals) {
   auto& in = inputs_[i];
   Slave& dst = *slaves_[i];
   bool changed = in.first;
   try {
-    if (!in.real.empty()) {
+    if (reals && !in.real.empty()) {
       auto v = gather<double>(in.real, slaves_, [](Slave& s, const std::vector<unsigned>& r, std::vector<double>& o) { s.getReal(r, o); });
       if (v != in.lastReal) changed = true;
       dst.setReal(toVrs<double>(in.real), v);
@@ -166,18 +170,29 @@ void System::terminate() {
 
 void System::doStep(std::size_t i, Ticks t, Ticks h) {
   Slave& s = *slaves_[i];
+  if (tryDoStep(i, t, h) == StepOutcome::discard)
+    throw Error("component '" + s.name() + "' at t = " + timeStr(t) + ": fmi2DoStep(h = " + timeStr(h) +
+                ") returned fmi2Discard (the FMU cannot complete this step; try a smaller --step)");
+}
+
+StepOutcome System::tryDoStep(std::size_t i, Ticks t, Ticks h) {
+  Slave& s = *slaves_[i];
   StepOutcome r;
+  if (watch_) {
+    watch_->t.store(t, std::memory_order_relaxed);
+    watch_->slave.store(static_cast<int>(i), std::memory_order_release);
+  }
   try {
     r = s.doStep(toSeconds(t), toSeconds(h));
+    if (watch_) watch_->slave.store(-1, std::memory_order_release);
   } catch (const Error& e) {
+    if (watch_) watch_->slave.store(-1, std::memory_order_release);
     // FmuSlave's messages already name the call; other slaves may not.
     const std::string what = e.what();
     const std::string call = what.find("fmi2DoStep") == std::string::npos ? "fmi2DoStep(h = " + timeStr(h) + ") failed: " : "";
     throw Error("component '" + s.name() + "' at t = " + timeStr(t) + ": " + call + what);
   }
-  if (r == StepOutcome::discard)
-    throw Error("component '" + s.name() + "' at t = " + timeStr(t) + ": fmi2DoStep(h = " + timeStr(h) +
-                ") returned fmi2Discard (the FMU cannot complete this step; try a smaller --step)");
+  return r;
 }
 
 }  // namespace flexflight::master

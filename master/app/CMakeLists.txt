@@ -4,7 +4,8 @@ add_library(flexflight_run STATIC run.cpp)
 target_link_libraries(flexflight_run PUBLIC flexflight_scenario flexflight_algorithms flexflight_importer)
 target_compile_definitions(flexflight_run PRIVATE
   FLEXFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FLEXFLIGHT_DEFAULT_FMU_DIR="${FLEXFLIGHT_FMU_DIR}")
+  FLEXFLIGHT_DEFAULT_FMU_DIR="${FLEXFLIGHT_FMU_DIR}"
+  FLEXFLIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(flexflight main.cpp sweep_cmd.cpp flutter_cmd.cpp)
 target_link_libraries(flexflight PRIVATE flexflight_run flexflight_sweep flexflight_flutter)

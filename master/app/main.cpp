@@ -1,8 +1,11 @@
 // flexflight: the bundled co-simulation master's command line.
 //   flexflight run SCENARIO.ssd [--out DIR] [--stop-time T] [--step H] [--algorithm A] [--fmu-dir DIR] [--no-plot]
+//                  [--quiet] [--checkpoint-steps N] [--checkpoint-seconds T] | run --resume DIR
 //   flexflight info FMU
 //   flexflight check FMU
 // Exit codes: 0 success, 1 error in the scenario/FMU/run, 2 usage error.
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -46,10 +49,16 @@ constexpr const char* kRunUsage =
     "  --out DIR          output directory (default ./flexflight-out): results.csv, results.png\n"
     "  --stop-time T      stop time in s (default: the scenario's DefaultExperiment stopTime)\n"
     "  --step H           macro step size in s (default: the scenario's stepSize)\n"
-    "  --algorithm A      gauss-seidel | jacobi (default: the scenario's, else gauss-seidel)\n"
+    "  --algorithm A      gauss-seidel | jacobi | implicit | implicit-jacobi\n"
+    "                     (default: the scenario's, else gauss-seidel)\n"
     "  --fmu-dir DIR      where to look for an FMU that is not found relative to the .ssd\n"
     "                     (default: the build's fmus/ directory)\n"
     "  --no-plot          do not write results.png\n"
+    "  --quiet            no progress line (it is shown only when stderr is a terminal)\n"
+    "  --checkpoint-steps N    write DIR/checkpoint.ffc every N steps\n"
+    "  --checkpoint-seconds T  ... and/or every T s of wall time\n"
+    "  --resume DIR       continue the run whose output directory is DIR from its checkpoint\n"
+    "                     (scenario and options come from the checkpoint)\n"
     "  -h, --help         this text\n"
     "\n"
     "Exit status: 0 success; 1 scenario or runtime error (the rows computed so far stay in\n"
@@ -84,7 +93,7 @@ bool parseSeconds(const std::string& s, double& v) {
 
 int runCommand(const std::vector<std::string>& args) {
   flexflight::master::RunOptions opt;
-  bool haveScenario = false;
+  bool haveScenario = false, quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (isHelp(a)) {
@@ -107,14 +116,31 @@ int runCommand(const std::vector<std::string>& args) {
       (a == "--step" ? opt.step : opt.stopTime) = t;
     } else if (a == "--algorithm") {
       if (!value(v)) return usageError("--algorithm needs gauss-seidel or jacobi", kRunUsage);
-      if (v != "gauss-seidel" && v != "jacobi")
-        return usageError("--algorithm " + v + ": unknown (use gauss-seidel or jacobi)", kRunUsage);
+      if (v != "gauss-seidel" && v != "jacobi" && v != "implicit" && v != "implicit-jacobi")
+        return usageError("--algorithm " + v + ": unknown (use gauss-seidel, jacobi, implicit or implicit-jacobi)", kRunUsage);
       opt.algorithm = v;
     } else if (a == "--fmu-dir") {
       if (!value(v)) return usageError("--fmu-dir needs a directory", kRunUsage);
       opt.fmuDir = v;
     } else if (a == "--no-plot") {
       opt.plot = false;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--resume") {
+      if (!value(v)) return usageError("--resume needs the output directory of the interrupted run", kRunUsage);
+      opt.outDir = v;
+      opt.resume = true;
+    } else if (a == "--checkpoint-steps") {
+      char* end = nullptr;
+      if (!value(v)) return usageError("--checkpoint-steps needs a number of steps", kRunUsage);
+      const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n == 0) return usageError("--checkpoint-steps " + v + ": expected a positive integer", kRunUsage);
+      opt.checkpointSteps = n;
+    } else if (a == "--checkpoint-seconds") {
+      double t = 0;
+      if (!value(v)) return usageError("--checkpoint-seconds needs a wall time in seconds", kRunUsage);
+      if (!parseSeconds(v, t) || t <= 0) return usageError(a + " " + v + ": expected a positive number of seconds", kRunUsage);
+      opt.checkpointSeconds = t;
     } else if (a.size() > 1 && a[0] == '-') {
       return usageError("run: unknown option '" + a + "'", kRunUsage);
     } else if (haveScenario) {
@@ -124,7 +150,10 @@ int runCommand(const std::vector<std::string>& args) {
       haveScenario = true;
     }
   }
-  if (!haveScenario) return usageError("run: no scenario given", kRunUsage);
+  if (opt.resume && (haveScenario || opt.step || opt.stopTime || opt.algorithm || opt.fmuDir || opt.checkpointSteps || opt.checkpointSeconds))
+    return usageError("run --resume DIR takes the scenario and its options from DIR/checkpoint.ffc (only --quiet and --no-plot may be added)", kRunUsage);
+  if (!haveScenario && !opt.resume) return usageError("run: no scenario given", kRunUsage);
+  opt.progress = !quiet && isatty(2);
   return flexflight::master::runScenario(opt, std::cout, std::cerr);
 }
 

@@ -3,12 +3,24 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <sstream>
 
+#include "flexflight/master/checkpoint.hpp"
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/fmu_slave.hpp"
 #include "flexflight/master/run.hpp"
@@ -80,11 +92,180 @@ FmuSlaveOptions problemLogging(const ModelDescription& md) {
   return o;
 }
 
+
+std::string jsonString(const std::string& v) {
+  std::string o = "\"";
+  for (char c : v) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+// --- crash report -------------------------------------------------------------------------
+// An FMU that crashes (SIGSEGV, SIGFPE, abort...) inside fmi2DoStep takes the process with it;
+// the handler says which component and when, and that the CSV (flushed row by row) holds the
+// results so far. A signal handler can only reach data through a global: this pointer is the
+// one piece of global mutable state, set for the duration of the time loop.
+struct CrashInfo {
+  System::CallWatch watch;
+  std::vector<std::string> names;
+  std::string csv;
+};
+std::atomic<const CrashInfo*> gCrashInfo{nullptr};
+
+void writeStr(const char* s) {
+  std::size_t n = std::strlen(s);
+  while (n > 0) {
+    const ssize_t w = ::write(2, s, n);
+    if (w <= 0) return;
+    s += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+void crashHandler(int sig) {
+  const CrashInfo* info = gCrashInfo.load();
+  const char* what = sig == SIGSEGV ? "SIGSEGV" : sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE" : sig == SIGILL ? "SIGILL" : "SIGABRT";
+  if (info) {
+    const int slave = info->watch.slave.load();
+    writeStr("\nerror: ");
+    if (slave >= 0 && static_cast<std::size_t>(slave) < info->names.size()) {
+      writeStr("component '");
+      writeStr(info->names[static_cast<std::size_t>(slave)].c_str());
+      writeStr("' crashed (");
+      writeStr(what);
+      writeStr(") in fmi2DoStep from t = ");
+      // ticks -> "seconds.nanoseconds" without printf (not async-signal-safe)
+      Ticks t = info->watch.t.load();
+      char buf[48];
+      char* e = buf + sizeof buf - 1;
+      *e = '\0';
+      const bool neg = t < 0;
+      if (neg) t = -t;
+      char* p = e;
+      for (int d = 0; d < 9; ++d) {
+        *--p = static_cast<char>('0' + t % 10);
+        t /= 10;
+      }
+      *--p = '.';
+      do {
+        *--p = static_cast<char>('0' + t % 10);
+        t /= 10;
+      } while (t > 0);
+      if (neg) *--p = '-';
+      writeStr(p);
+      writeStr(" s");
+    } else {
+      writeStr("flexflight crashed (");
+      writeStr(what);
+      writeStr(") outside an FMU's fmi2DoStep");
+    }
+    writeStr("\nthe results computed before the crash are in ");
+    writeStr(info->csv.c_str());
+    writeStr("\n");
+  }
+  ::_exit(1);
+}
+
+class CrashGuard {
+ public:
+  explicit CrashGuard(const CrashInfo* info) {
+    gCrashInfo.store(info);
+    struct sigaction sa {};
+    sa.sa_handler = crashHandler;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &sa, &old_[k]);
+  }
+  ~CrashGuard() {
+    for (std::size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &old_[k], nullptr);
+    gCrashInfo.store(nullptr);
+  }
+  CrashGuard(const CrashGuard&) = delete;
+  CrashGuard& operator=(const CrashGuard&) = delete;
+
+ private:
+  static constexpr std::array<int, 5> kSignals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+  std::array<struct sigaction, 5> old_{};
+};
+
+std::string durationStr(double s) {
+  char b[32];
+  if (s < 100) std::snprintf(b, sizeof b, "%.1f s", s);
+  else if (s < 6000) std::snprintf(b, sizeof b, "%d min %02d s", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else std::snprintf(b, sizeof b, "%d h %02d min", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+  return b;
+}
+
+// Options as a string map in the checkpoint (what `--resume` needs to rebuild the run).
+std::map<std::string, std::string> runRecord(const RunOptions& opt, const fs::path& scenario) {
+  std::map<std::string, std::string> m;
+  auto d = [](double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return std::string(b);
+  };
+  m["scenario"] = fs::absolute(scenario).string();
+  if (opt.stopTime) m["stopTime"] = d(*opt.stopTime);
+  if (opt.step) m["step"] = d(*opt.step);
+  if (opt.algorithm) m["algorithm"] = *opt.algorithm;
+  if (opt.fmuDir) m["fmuDir"] = fs::absolute(*opt.fmuDir).string();
+  if (opt.checkpointSteps) m["checkpointSteps"] = std::to_string(*opt.checkpointSteps);
+  if (opt.checkpointSeconds) m["checkpointSeconds"] = d(*opt.checkpointSeconds);
+  m["version"] = FLEXFLIGHT_VERSION;
+  return m;
+}
+
+RunOptions fromRecord(const std::map<std::string, std::string>& m, const RunOptions& cli) {
+  RunOptions o = cli;
+  auto get = [&](const char* k) -> std::optional<std::string> {
+    auto it = m.find(k);
+    if (it == m.end()) return std::nullopt;
+    return it->second;
+  };
+  if (!get("scenario")) throw Error("checkpoint: no scenario recorded");
+  o.scenario = *get("scenario");
+  if (auto v = get("stopTime")) o.stopTime = std::strtod(v->c_str(), nullptr);
+  if (auto v = get("step")) o.step = std::strtod(v->c_str(), nullptr);
+  if (auto v = get("algorithm")) o.algorithm = *v;
+  if (auto v = get("fmuDir")) o.fmuDir = *v;
+  if (auto v = get("checkpointSteps")) o.checkpointSteps = std::strtoull(v->c_str(), nullptr, 10);
+  if (auto v = get("checkpointSeconds")) o.checkpointSeconds = std::strtod(v->c_str(), nullptr);
+  return o;
+}
+
 }  // namespace
 
-int runScenario(const RunOptions& opt, std::ostream& out, std::ostream& err) {
+int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& err) {
   std::vector<std::unique_ptr<FmuSlave>> slaves;
+  const fs::path checkpointPath = cliOptions.outDir / kCheckpointFile;
   try {
+    std::optional<Checkpoint> checkpoint;
+    RunOptions opt = cliOptions;
+    if (cliOptions.resume) {
+      checkpoint = readCheckpoint(checkpointPath);
+      opt = fromRecord(checkpoint->run, cliOptions);
+    }
     ScenarioOptions so;
     so.fmuDir = opt.fmuDir ? *opt.fmuDir : fs::path(FLEXFLIGHT_DEFAULT_FMU_DIR);
     const Scenario sc = readScenario(opt.scenario, so);
@@ -149,24 +330,125 @@ int runScenario(const RunOptions& opt, std::ostream& out, std::ostream& err) {
         throw Error(sc.master.where.str() + ": outputInterval " + seconds(*sc.master.outputInterval) +
                     " is not a multiple of the step size " + seconds(*h));
     }
-    auto algorithm = makeAlgorithm(opt.algorithm ? *opt.algorithm : sc.master.algorithm);
+    CouplingSettings cs = parseCouplingSettings(opt.algorithm ? *opt.algorithm : sc.master.algorithm, sc.master.coupling,
+                                                sc.master.where.str());
+    if (opt.checkpointSteps) cs.checkpointSteps = *opt.checkpointSteps;
+    if (opt.checkpointSeconds) cs.checkpointSeconds = *opt.checkpointSeconds;
+    const bool checkpoints = cs.checkpointSteps > 0 || cs.checkpointSeconds > 0;
+    if (checkpoints)
+      for (const auto& s : slaves)
+        if (!s->modelDescription().coSimulation->canSerializeFMUstate)
+          throw Error("checkpoints need every FMU state serialized, but component '" + s->name() + "' (" + s->fmu().fmuPath() +
+                      ") declares canSerializeFMUstate=\"false\"; run without checkpoints");
 
     std::vector<Slave*> order;
     for (auto& s : slaves) order.push_back(s.get());
     System system(order, couplings);
+    CouplingEngine engine(system, cs);
     std::error_code ec;
     fs::create_directories(opt.outDir, ec);
     if (ec) throw Error(opt.outDir.string() + ": cannot create the output directory: " + ec.message());
     const fs::path csvPath = opt.outDir / "results.csv";
-    CsvWriter csv(csvPath, columns);
+    std::unique_ptr<CsvWriter> csvp = checkpoint ? std::make_unique<CsvWriter>(csvPath, columns, checkpoint->csvBytes, checkpoint->csvRows)
+                                                 : std::make_unique<CsvWriter>(csvPath, columns);
+    CsvWriter& csv = *csvp;
+    if (!checkpoint) fs::remove(checkpointPath, ec);  // a fresh run must not be resumed from an older one
 
     out << "flexflight run: " << sc.file.string() << " (" << sc.components.size() << " components, "
-        << sc.connections.size() << " connections), " << algorithm->name() << ", h = " << seconds(*h) << ", t = "
-        << seconds(sc.startTime) << " .. " << seconds(*stop) << "\n";
-    const SimulationResult r = simulate(system, *algorithm, starts, ss, csv);
+        << sc.connections.size() << " connections), " << toString(cs.scheme);
+    if (isImplicit(cs.scheme)) out << " (" << toString(cs.acceleration) << ")";
+    out << ", h = " << seconds(*h) << ", t = " << seconds(sc.startTime) << " .. " << seconds(*stop) << "\n";
+    if (checkpoint) out << "resuming from " << checkpointPath.string() << " at t = " << seconds(toSeconds(checkpoint->t)) << "\n";
+
+    // Progress line and checkpoints, after every accepted step.
+    const auto wall0 = std::chrono::steady_clock::now();
+    const double wallBefore = checkpoint ? checkpoint->wallSeconds : 0.0;
+    auto lastProgress = wall0, lastCheckpoint = wall0;
+    std::uint64_t stepsAtStart = checkpoint ? checkpoint->steps : 0, lastCheckpointSteps = stepsAtStart;
+    Ticks tAtStart = checkpoint ? checkpoint->t : ss.start;
+    bool progressShown = false;
+    auto afterStep = [&](const StepPoint& p) {
+      const auto now = std::chrono::steady_clock::now();
+      if (opt.progress && (now - lastProgress > std::chrono::milliseconds(250) || p.t == ss.stop)) {
+        lastProgress = now;
+        const double wall = std::chrono::duration<double>(now - wall0).count();
+        const double rate = wall > 0 ? static_cast<double>(p.steps - stepsAtStart) / wall : 0.0;
+        const double done = toSeconds(p.t - tAtStart), left = toSeconds(ss.stop - p.t);
+        const auto& st = engine.stats();
+        char line[200];
+        std::snprintf(line, sizeof line, "\r  t = %.6g s / %.6g s (%3.0f%%)  %.0f steps/s  %.2f iterations/step  ETA %s   ",
+                      toSeconds(p.t), toSeconds(ss.stop), 100.0 * toSeconds(p.t - ss.start) / toSeconds(ss.stop - ss.start), rate,
+                      st.steps ? static_cast<double>(st.iterations) / static_cast<double>(st.steps) : 0.0,
+                      done > 0 ? durationStr(wall * left / done).c_str() : "?");
+        err << line << std::flush;
+        progressShown = true;
+      }
+      if (!checkpoints || !p.onGrid || p.t == ss.stop) return;
+      const bool bySteps = cs.checkpointSteps > 0 && p.steps - lastCheckpointSteps >= cs.checkpointSteps;
+      const bool byTime = cs.checkpointSeconds > 0 && std::chrono::duration<double>(now - lastCheckpoint).count() >= cs.checkpointSeconds;
+      if (!bySteps && !byTime) return;
+      Checkpoint c;
+      c.run = runRecord(opt, sc.file);
+      c.t = p.t;
+      c.h = p.h;
+      c.steps = p.steps;
+      c.csvBytes = csv.bytes();
+      c.csvRows = csv.rows();
+      c.wallSeconds = wallBefore + std::chrono::duration<double>(now - wall0).count();
+      c.engine = engine.saveState();
+      for (auto& s : slaves) {
+        auto state = s->saveState();
+        c.slaves.emplace_back(s->name(), s->serializeState(*state));
+      }
+      writeCheckpoint(checkpointPath, c);
+      lastCheckpoint = now;
+      lastCheckpointSteps = p.steps;
+    };
+    ResumePoint rp;
+    if (checkpoint) {
+      rp.t = checkpoint->t;
+      rp.h = checkpoint->h;
+      rp.steps = checkpoint->steps;
+      rp.restore = [&] {
+        if (checkpoint->slaves.size() != slaves.size())
+          throw Error(checkpointPath.string() + ": holds " + std::to_string(checkpoint->slaves.size()) + " FMU states, the scenario has " +
+                      std::to_string(slaves.size()) + " components");
+        for (std::size_t i = 0; i < slaves.size(); ++i) {
+          if (checkpoint->slaves[i].first != slaves[i]->name())
+            throw Error(checkpointPath.string() + ": state " + std::to_string(i) + " is of component '" + checkpoint->slaves[i].first +
+                        "', the scenario's is '" + slaves[i]->name() + "'");
+          auto state = slaves[i]->deserializeState(checkpoint->slaves[i].second);
+          slaves[i]->restoreState(*state);
+        }
+        engine.loadState(checkpoint->engine);
+      };
+    }
+    CrashInfo crash;
+    crash.csv = csvPath.string();
+    for (auto& s : slaves) crash.names.push_back(s->name());
+    system.setCallWatch(&crash.watch);
+    SimulationResult r;
+    {
+      CrashGuard guard(&crash);
+      r = simulate(system, engine, starts, ss, csv, afterStep, checkpoint ? &rp : nullptr);
+    }
+    system.setCallWatch(nullptr);
+    if (progressShown) err << "\n";
+    const double wallTotal = wallBefore + r.wallSeconds;
+    const auto& st = engine.stats();
 
     out << (r.ok ? "completed" : "FAILED") << ": " << r.steps << " steps to t = " << seconds(toSeconds(r.tEnd)) << " in "
-        << std::setprecision(3) << r.wallSeconds << " s wall time; " << csv.rows() << " rows in " << csvPath.string() << "\n";
+        << std::setprecision(3) << r.wallSeconds << " s wall time";
+    if (checkpoint) out << " (" << wallTotal << " s with the run before the checkpoint)";
+    out << "; " << csv.rows() << " rows in " << csvPath.string() << "\n";
+    out << "coupling: " << st.iterations << " iterations (" << std::setprecision(3)
+        << (st.steps ? static_cast<double>(st.iterations) / static_cast<double>(st.steps) : 0.0) << " per step, max "
+        << st.maxIterations << "), " << st.rejected << " rejected steps";
+    if (st.nonConverged) out << ", " << st.nonConverged << " steps accepted unconverged";
+    out << "\nwall time per component:";
+    for (std::size_t i = 0; i < slaves.size(); ++i)
+      out << (i ? ", " : " ") << slaves[i]->name() << " " << std::setprecision(3) << st.slaveSeconds[i] << " s";
+    out << "\n";
     if (csv.rows() > 0) {
       const std::size_t n = std::min<std::size_t>(columns.size(), 12);
       out << "final values:\n";
@@ -175,6 +457,35 @@ int runScenario(const RunOptions& opt, std::ostream& out, std::ostream& err) {
           out << "  " << std::left << std::setw(28) << columns[k].header << " " << std::setprecision(10) << csv.lastValues()[k] << "\n";
       if (n < columns.size()) out << "  ... (" << columns.size() - n << " more columns in the CSV)\n";
     }
+
+    // summary.json
+    {
+      std::ostringstream j;
+      j << "{\n  \"scenario\": " << jsonString(fs::absolute(sc.file).string()) << ",\n  \"name\": " << jsonString(sc.name)
+        << ",\n  \"flexflightVersion\": " << jsonString(FLEXFLIGHT_VERSION) << ",\n  \"components\": [";
+      for (std::size_t i = 0; i < slaves.size(); ++i) {
+        const auto& md = slaves[i]->modelDescription();
+        j << (i ? "," : "") << "\n    {\"name\": " << jsonString(slaves[i]->name()) << ", \"fmu\": " << jsonString(slaves[i]->fmu().fmuPath())
+          << ", \"modelName\": " << jsonString(md.modelName) << ", \"guid\": " << jsonString(md.guid)
+          << ", \"generationTool\": " << jsonString(md.generationTool) << ", \"wallSeconds\": " << jsonNumber(st.slaveSeconds[i]) << "}";
+      }
+      j << "\n  ],\n  \"settings\": {\"startTime\": " << jsonNumber(sc.startTime) << ", \"stopTime\": " << jsonNumber(*stop)
+        << ", \"stepSize\": " << jsonNumber(*h) << ", \"outputInterval\": " << jsonNumber(toSeconds(ss.outputInterval ? ss.outputInterval : ss.step));
+      for (const auto& [k, v] : describe(cs)) j << ", " << jsonString(k) << ": " << jsonString(v);
+      j << "},\n  \"result\": {\"ok\": " << (r.ok ? "true" : "false") << ", \"error\": " << (r.ok ? "null" : jsonString(r.error))
+        << ", \"steps\": " << r.steps << ", \"timeReached\": " << jsonNumber(toSeconds(r.tEnd)) << ", \"rows\": " << csv.rows()
+        << ", \"wallSeconds\": " << jsonNumber(wallTotal) << ", \"resumed\": " << (checkpoint ? "true" : "false") << "},\n"
+        << "  \"convergence\": {\"iterations\": " << st.iterations << ", \"iterationsPerStep\": "
+        << jsonNumber(st.steps ? static_cast<double>(st.iterations) / static_cast<double>(st.steps) : 0.0)
+        << ", \"maxIterations\": " << st.maxIterations << ", \"rejectedSteps\": " << st.rejected
+        << ", \"nonConvergedSteps\": " << st.nonConverged << ", \"worstResidualOverTolerance\": " << jsonNumber(st.worstResidual)
+        << ", \"iterationHistogram\": [";
+      for (std::size_t k = 0; k < st.iterationHistogram.size(); ++k) j << (k ? ", " : "") << st.iterationHistogram[k];
+      j << "]}\n}\n";
+      std::ofstream f(opt.outDir / "summary.json", std::ios::trunc);
+      f << j.str();
+    }
+
     if (!r.ok) {
       err << "error: " << r.error << "\n";
       err << "the results computed up to t = " << seconds(toSeconds(r.tEnd)) << " are in " << csvPath.string() << "\n";

@@ -462,6 +462,22 @@ void FmuSlave::setString(const std::vector<unsigned>& vrs, const std::vector<std
         [&] { return "fmi2SetString(" + names(VarType::String, vrs) + ")"; });
 }
 
+bool FmuSlave::canInterpolateInputs() const {
+  return modelDescription().coSimulation->canInterpolateInputs;
+}
+
+void FmuSlave::setRealInputDerivatives(const std::vector<unsigned>& vrs, const std::vector<int>& orders,
+                                       const std::vector<double>& values) {
+  sameSize(name_, "fmi2SetRealInputDerivatives", vrs.size(), values.size());
+  sameSize(name_, "fmi2SetRealInputDerivatives", vrs.size(), orders.size());
+  if (!canInterpolateInputs())
+    throw Error(name_ + ": fmi2SetRealInputDerivatives: " + fmu_->fmuPath() + " declares canInterpolateInputs=false");
+  std::vector<fmi2Integer> ord(orders.begin(), orders.end());
+  prepareCall();
+  check(fmu_->api().SetRealInputDerivatives(component_, vrs.data(), vrs.size(), ord.data(), values.data()),
+        [&] { return "fmi2SetRealInputDerivatives(" + names(VarType::Real, vrs) + ")"; });
+}
+
 bool FmuSlave::canSaveState() const {
   return modelDescription().coSimulation->canGetAndSetFMUstate;
 }

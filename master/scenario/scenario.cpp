@@ -206,12 +206,19 @@ MasterSettings readMaster(xmlNode* annotation, const fs::path& ssd) {
   xmlNode* e = kids[0];
   m.where = where(ssd, e);
   static const std::set<std::string> known{"algorithm", "stepSize", "outputInterval", "order", "outputs"};
-  for (const auto& a : xml::attrNames(e))
-    if (!known.count(a))
-      fail(m.where, "ff:Master: unknown attribute '" + a + "' (known: algorithm, stepSize, outputInterval, order, outputs)");
+  static const std::set<std::string> coupling(std::begin(kCouplingAttributes), std::end(kCouplingAttributes));
+  for (const auto& a : xml::attrNames(e)) {
+    if (coupling.count(a)) {
+      m.coupling[a] = *xml::attr(e, a.c_str());
+    } else if (!known.count(a)) {
+      std::string all = "algorithm, stepSize, outputInterval, order, outputs";
+      for (const auto& c : kCouplingAttributes) all += std::string(", ") + c;
+      fail(m.where, "ff:Master: unknown attribute '" + a + "' (known: " + all + ")");
+    }
+  }
   if (auto a = xml::attr(e, "algorithm")) {
-    if (*a != "gauss-seidel" && *a != "jacobi")
-      fail(m.where, "ff:Master: algorithm=\"" + *a + "\" is unknown (use gauss-seidel or jacobi)");
+    if (*a != "gauss-seidel" && *a != "jacobi" && *a != "implicit" && *a != "implicit-jacobi")
+      fail(m.where, "ff:Master: algorithm=\"" + *a + "\" is unknown (use gauss-seidel or jacobi (explicit), implicit or implicit-jacobi)");
     m.algorithm = *a;
   }
   if (auto a = xml::attr(e, "stepSize")) {

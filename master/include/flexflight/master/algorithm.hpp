@@ -4,6 +4,7 @@
 // output instants and the stop time never drift. Algorithms see only the abstract Slave.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -62,6 +63,19 @@ class System {
   // slave.doStep with error context: Error if the slave throws or discards the step, naming the
   // component, the time and fmi2DoStep.
   void doStep(std::size_t i, Ticks t, Ticks h);
+  // The same, but a discarded step is returned (the caller may restore states and retry).
+  StepOutcome tryDoStep(std::size_t i, Ticks t, Ticks h);
+  // Sets the Integer, Boolean and String inputs of slave i from their sources (Reals are the
+  // coupling engine's business: extrapolation, iteration).
+  void transferDiscreteInputsOf(std::size_t i);
+
+  // Which slave is in doStep (and from when): read by the crash report of `flexflight run`
+  // (a signal handler), so plain atomics. Null: nobody is watching.
+  struct CallWatch {
+    std::atomic<int> slave{-1};
+    std::atomic<Ticks> t{0};
+  };
+  void setCallWatch(CallWatch* w) { watch_ = w; }
 
  private:
   struct Inputs {  // couplings into one slave, batched by type
@@ -75,6 +89,8 @@ class System {
   std::vector<Slave*> slaves_;
   std::vector<Coupling> couplings_;
   std::vector<Inputs> inputs_;
+  CallWatch* watch_ = nullptr;
+  bool transfer(std::size_t i, bool reals);
 };
 
 class CouplingAlgorithm {

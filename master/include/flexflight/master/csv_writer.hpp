@@ -3,6 +3,7 @@
 // bit for bit; every row is flushed, so a run that fails keeps everything computed before.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -24,12 +25,16 @@ class CsvWriter {
  public:
   // Creates (truncates) the file and writes the header. Throws Error if it cannot be opened.
   CsvWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns);
+  // Resumes a file written before: truncates it to `bytes` (the length at a checkpoint, which
+  // held `rows` rows) and appends from there. Throws Error if it is shorter or has another header.
+  CsvWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, std::uint64_t bytes, std::size_t rows);
   // Reads the columns' current values from the system and appends a row at time t.
   void writeRow(System& system, Ticks t);
   // The values of the last row (Reals; Integer/Boolean converted), same order as columns().
   const std::vector<double>& lastValues() const { return last_; }
   const std::vector<OutputColumn>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
+  std::uint64_t bytes() const { return bytes_; }  // file length so far
   const std::filesystem::path& file() const { return file_; }
 
  private:
@@ -38,6 +43,7 @@ class CsvWriter {
   std::vector<OutputColumn> columns_;
   std::vector<double> last_;
   std::size_t rows_ = 0;
+  std::uint64_t bytes_ = 0;
 };
 
 // A CSV file read back (tests, tools): header names and numeric rows.

@@ -113,6 +113,10 @@ class FmuSlave final : public Slave {
   void getString(const std::vector<unsigned>& vrs, std::vector<std::string>& values) override;
   void setString(const std::vector<unsigned>& vrs, const std::vector<std::string>& values) override;
 
+  bool canInterpolateInputs() const override;  // the model description's canInterpolateInputs
+  void setRealInputDerivatives(const std::vector<unsigned>& vrs, const std::vector<int>& orders,
+                               const std::vector<double>& values) override;
+
   bool canSaveState() const override;
   std::unique_ptr<SlaveState> saveState() override;
   void restoreState(const SlaveState&) override;

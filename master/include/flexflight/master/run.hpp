@@ -4,12 +4,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "flexflight/master/algorithm.hpp"
+#include "flexflight/master/coupling.hpp"
 #include "flexflight/master/csv_writer.hpp"
 
 namespace flexflight::master {
@@ -36,6 +38,33 @@ struct SimulationResult {
 SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const std::vector<StartValue>& starts,
                           const SimulationSettings& settings, CsvWriter& csv);
 
+// Where a resumed run continues (from a Checkpoint). `restore` is called after
+// System::initialize: it loads the FMU states and the engine's state.
+struct ResumePoint {
+  Ticks t = 0, h = 0;
+  std::uint64_t steps = 0;
+  std::function<void()> restore;
+};
+
+// After every accepted step: time reached, whether it is a macro-grid point (checkpoints are
+// taken only there), step size in use.
+struct StepPoint {
+  Ticks t = 0, h = 0;
+  std::uint64_t steps = 0;
+  bool onGrid = false;
+  int iterations = 1;
+};
+
+// The time loop of the coupling engine: initialize (or resume), then steps from grid point to
+// grid point (multiples of the step from the start; with adaptiveStep, of the output interval).
+// A step that a slave discards is retried from restored states with half the step, down to
+// minStep (then an Error); later steps double again up to the grid spacing. Rows are written at
+// the output instants and at the stop time. Errors end the run with the result carrying them;
+// the rows written so far stay in the CSV.
+SimulationResult simulate(System& system, CouplingEngine& engine, const std::vector<StartValue>& starts,
+                          const SimulationSettings& settings, CsvWriter& csv,
+                          const std::function<void(const StepPoint&)>& afterStep = {}, const ResumePoint* resume = nullptr);
+
 // Options of `flexflight run` (command-line values override the scenario's).
 struct RunOptions {
   std::filesystem::path scenario;
@@ -45,10 +74,16 @@ struct RunOptions {
   std::optional<std::string> algorithm;
   std::optional<std::filesystem::path> fmuDir;  // fallback folder for FMU files (ScenarioOptions)
   bool plot = true;                             // results.png via scripts/plot_csv.py if possible
+  bool progress = false;                        // a single updating progress line on err (a terminal)
+  std::optional<std::uint64_t> checkpointSteps; // checkpoint every N steps (overrides the scenario)
+  std::optional<double> checkpointSeconds;      // checkpoint every T s of wall time
+  bool resume = false;                          // continue the run in outDir from its checkpoint
 };
 
 // The `run` command: returns the process exit code (0 success, 1 scenario or runtime error).
-// Writes outDir/results.csv (and results.png); progress and the summary go to out, errors to err.
+// Writes outDir/results.csv, summary.json (and results.png, checkpoint.ffc); the summary goes
+// to out, errors and the progress line to err. With options.resume only outDir (and progress,
+// plot) are used: everything else comes from outDir/checkpoint.ffc.
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace flexflight::master

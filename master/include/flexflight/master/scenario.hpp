@@ -69,13 +69,23 @@ struct VariableRef {
 
 // <ff:Master> in the annotation of type org.flexflight.master.
 struct MasterSettings {
-  std::string algorithm = "gauss-seidel";  // gauss-seidel | jacobi
+  std::string algorithm = "gauss-seidel";  // gauss-seidel | jacobi | implicit | implicit-jacobi
   std::optional<double> stepSize;          // s
   std::optional<double> outputInterval;    // s; default: every step
   std::vector<std::string> order;          // component order (Gauss-Seidel); default: Elements order
   std::vector<VariableRef> outputs;        // CSV columns; default: all outputs of all components
+  // Coupling-engine attributes (extrapolation, tolerances, acceleration, step control,
+  // checkpoints; names in kCouplingAttributes) as written; parsed and checked by the master's
+  // coupling engine (coupling.hpp), which reports errors at `where`.
+  std::map<std::string, std::string> coupling;
   SourceLocation where;
 };
+
+// ff:Master attributes that belong to the coupling engine (docs/scenarios.md).
+inline constexpr const char* kCouplingAttributes[] = {
+    "extrapolation", "inputDerivatives", "maxIterations", "absTol", "relTol", "groupTolerances",
+    "acceleration", "relaxation", "reuse", "filter", "onNonConvergence", "retryDiscard", "minStep",
+    "adaptiveStep", "adaptTol", "maxStep", "checkpointSteps", "checkpointSeconds"};
 
 struct Scenario {
   std::filesystem::path file;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/master/error.hpp"
+
 namespace flexflight::master {
 
 enum class VarType { Real, Integer, Boolean, String };
@@ -57,6 +59,15 @@ class Slave {
   virtual void setBoolean(const std::vector<unsigned>& vrs, const std::vector<bool>& values) = 0;
   virtual void getString(const std::vector<unsigned>& vrs, std::vector<std::string>& values) = 0;
   virtual void setString(const std::vector<unsigned>& vrs, const std::vector<std::string>& values) = 0;
+
+  // Input interpolation over the next step (fmi2SetRealInputDerivatives): input vrs[k] then varies
+  // as u + values[k] (t - t_n) within the step (orders[k] = 1 is all FlexFlight FMUs take).
+  // Slaves that cannot (canInterpolateInputs() false) throw Error.
+  virtual bool canInterpolateInputs() const { return false; }
+  virtual void setRealInputDerivatives(const std::vector<unsigned>& /*vrs*/, const std::vector<int>& /*orders*/,
+                                       const std::vector<double>& /*values*/) {
+    throw Error(name() + ": cannot interpolate inputs (canInterpolateInputs is false)");
+  }
 
   // State handling (for rollback/checkpointing); canSaveState() false -> these throw.
   virtual bool canSaveState() const = 0;

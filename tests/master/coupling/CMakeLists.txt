@@ -1,0 +1,17 @@
+# The coupling engine: mock slaves (extrapolation, acceleration, refusal, reports, checkpoint
+# files) and the rigidly coupled two-FMU system (rigid_a + rigid_b) in-process (coupling_tests);
+# checkpoint/SIGKILL/resume and the crash report through the flexflight binary
+# (coupling_binary_tests).
+add_executable(coupling_tests engine_test.cpp rigid_test.cpp)
+target_link_libraries(coupling_tests PRIVATE flexflight_run GTest::gtest_main)
+target_compile_definitions(coupling_tests PRIVATE FLEXFLIGHT_TEST_FMU_DIR="${FLEXFLIGHT_TEST_FMU_DIR}")
+add_dependencies(coupling_tests rigid_a_package rigid_b_package picky_package)
+gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(coupling_binary_tests binary_test.cpp)
+target_link_libraries(coupling_binary_tests PRIVATE flexflight_run GTest::gtest_main)
+target_compile_definitions(coupling_binary_tests PRIVATE
+  FLEXFLIGHT_TEST_FMU_DIR="${FLEXFLIGHT_TEST_FMU_DIR}"
+  FLEXFLIGHT_BINARY="$<TARGET_FILE:flexflight>")
+add_dependencies(coupling_binary_tests flexflight rigid_a_package rigid_b_package crashy_package mass_package)
+gtest_discover_tests(coupling_binary_tests DISCOVERY_TIMEOUT 30)

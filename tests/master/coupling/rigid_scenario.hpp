@@ -1,0 +1,101 @@
+// Scenario files for the coupling tests, written into a temporary directory: the rigidly
+// coupled pair rigid_a (mass m1, spring k1, force input F; outputs x, v, a) + rigid_b (mass
+// m2 attached rigidly, spring k2, damper c2; output F = -(m2 a + c2 v + k2 x)). Monolithic
+// model: (m1 + m2) x'' + c2 x' + (k1 + k2) x = F0 cos(w t).
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace fftest {
+
+namespace fs = std::filesystem;
+
+inline fs::path tempDir(const char* tag = "ff_coupling") {
+  std::string t = (fs::temp_directory_path() / (std::string(tag) + "_XXXXXX")).string();
+  if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
+  return t;
+}
+
+struct Rigid {
+  double m1 = 1, k1 = 10, m2 = 0.5, k2 = 5, c2 = 0, F0 = 0, w = 0, x0 = 1, v0 = 0;
+  int nSub = 20;
+};
+
+inline std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// master: extra ff:Master attributes, e.g. {{"algorithm","implicit"},{"acceleration","aitken"}}.
+inline fs::path writeRigidScenario(const fs::path& dir, const fs::path& fmuDir, const Rigid& p,
+                                   std::map<std::string, std::string> master, double stop, double step,
+                                   const std::string& name = "rigid.ssd") {
+  std::ostringstream m;
+  if (!master.count("algorithm")) master["algorithm"] = "gauss-seidel";
+  for (const auto& [k, v] : master) m << ' ' << k << "=\"" << v << '"';
+  auto par = [](const std::string& n, double v) {
+    return "<ssv:Parameter name=\"" + n + "\"><ssv:Real value=\"" + num(v) + "\"/></ssv:Parameter>\n";
+  };
+  std::ofstream f(dir / name);
+  f << R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="rigid_pair"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:ff="http://flexflight.org/master">
+  <ssd:System name="rigid_pair">
+    <ssd:Elements>
+      <ssd:Component name="a" source=")"
+    << (fmuDir / "rigid_a.fmu").string() << R"("/>
+      <ssd:Component name="b" source=")"
+    << (fmuDir / "rigid_b.fmu").string() << R"("/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="x" endElement="b" endConnector="x"/>
+      <ssd:Connection startElement="a" startConnector="v" endElement="b" endConnector="v"/>
+      <ssd:Connection startElement="a" startConnector="a" endElement="b" endConnector="a"/>
+      <ssd:Connection startElement="b" startConnector="F" endElement="a" endConnector="F"/>
+    </ssd:Connections>
+    <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+      <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
+)" << par("a.m1", p.m1)
+    << par("a.k1", p.k1) << par("a.F0", p.F0) << par("a.w", p.w) << par("a.x0", p.x0) << par("a.v0", p.v0)
+    << "<ssv:Parameter name=\"a.n_sub\"><ssv:Integer value=\"" << p.nSub << "\"/></ssv:Parameter>\n"
+    << par("b.m2", p.m2) << par("b.k2", p.k2) << par("b.c2", p.c2) << R"(      </ssv:Parameters></ssv:ParameterSet>
+    </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime=")"
+    << num(stop) << R"(">
+    <ssd:Annotations>
+      <ssc:Annotation type="org.flexflight.master">
+        <ff:Master stepSize=")"
+    << num(step) << '"' << m.str() << R"( outputs="a.x,a.v,a.a,b.F"/>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+)";
+  return dir / name;
+}
+
+// A number from summary.json: the value after "key": (first occurrence).
+inline double jsonValue(const fs::path& file, const std::string& key) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string s = ss.str();
+  const auto p = s.find("\"" + key + "\":");
+  if (p == std::string::npos) throw std::runtime_error(file.string() + ": no key " + key);
+  return std::strtod(s.c_str() + p + key.size() + 3, nullptr);
+}
+
+}  // namespace fftest
