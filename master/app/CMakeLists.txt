@@ -8,6 +8,6 @@ target_compile_definitions(flexflight_run PRIVATE
   FLEXFLIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(flexflight main.cpp sweep_cmd.cpp flutter_cmd.cpp)
-target_link_libraries(flexflight PRIVATE flexflight_run flexflight_sweep flexflight_flutter)
+target_link_libraries(flexflight PRIVATE flexflight_run flexflight_sweep flexflight_flutter flexflight_structure_core)
 target_compile_definitions(flexflight PRIVATE FLEXFLIGHT_VERSION="${PROJECT_VERSION}")
 set_target_properties(flexflight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -20,6 +20,8 @@
 #define FLEXFLIGHT_HAVE_COMMANDS 1
 #endif
 
+#include "flexflight/structure/fe_input.hpp"
+
 namespace flexflight::app {
 int sweepCommand(const std::vector<std::string>& args);    // sweep_cmd.cpp
 int flutterCommand(const std::vector<std::string>& args);  // flutter_cmd.cpp
@@ -36,6 +38,7 @@ constexpr const char* kUsage =
     "  check FMU          validate an FMU (schema, rules, load, instantiate, one step)\n"
     "  sweep SCENARIO     run a grid of parameter values in parallel, collect one table\n"
     "  flutter CONFIG     find the flutter boundary (damping vs flow speed) of a scenario\n"
+    "  modes MODEL -o F   FE model -> modal model file for the structure and aero FMUs\n"
     "\n"
     "`flexflight <command> --help` describes each command; docs/scenarios.md the scenario format.\n";
 
@@ -198,6 +201,7 @@ int main(int argc, char** argv) {
   if (cmd == "check") return fmuCommand(cmd, rest, kCheckUsage);
   if (cmd == "sweep") return flexflight::app::sweepCommand(rest);
   if (cmd == "flutter") return flexflight::app::flutterCommand(rest);
+  if (cmd == "modes") return flexflight::structure::modesCommand(rest, std::cout, std::cerr);
   if (cmd[0] == '-') return usageError("unknown option '" + cmd + "'", kUsage);
   return usageError("unknown command '" + cmd + "'", kUsage);
 }
