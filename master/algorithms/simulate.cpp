@@ -7,6 +7,19 @@
 #include "flexflight/master/run.hpp"
 
 namespace flexflight::master {
+namespace {
+
+// The rows computed before an error are kept (the CSV is buffered); a failing write is added to
+// the run's error rather than hiding it.
+void flushAfterError(CsvWriter& csv, SimulationResult& r) {
+  try {
+    csv.flush();
+  } catch (const Error& e) {
+    r.error += std::string("; and ") + e.what();
+  }
+}
+
+}  // namespace
 
 SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const std::vector<StartValue>& starts,
                           const SimulationSettings& s, CsvWriter& csv) {
@@ -34,10 +47,12 @@ SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const st
       const bool outputInstant = s.outputInterval == 0 || (t - s.start) % s.outputInterval == 0;
       if (outputInstant || t == s.stop) csv.writeRow(system, t);
     }
+    csv.flush();
     system.terminate();
   } catch (const Error& e) {
     r.ok = false;
     r.error = e.what();
+    flushAfterError(csv, r);
   }
   return finish();
 }
@@ -112,10 +127,12 @@ SimulationResult simulate(System& system, CouplingEngine& engine, const std::vec
       if ((t - s.start) % rowEvery == 0 || t == s.stop) csv.writeRow(system, t);
       if (afterStep) afterStep(StepPoint{t, hNow, r.steps, t == target, engine.lastIterations()});
     }
+    csv.flush();
     system.terminate();
   } catch (const Error& e) {
     r.ok = false;
     r.error = e.what();
+    flushAfterError(csv, r);
   }
   r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

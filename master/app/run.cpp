@@ -123,13 +123,15 @@ std::string jsonNumber(double v) {
 
 // --- crash report -------------------------------------------------------------------------
 // An FMU that crashes (SIGSEGV, SIGFPE, abort...) inside fmi2DoStep takes the process with it;
-// the handler says which component and when, and that the CSV (flushed row by row) holds the
-// results so far. A signal handler can only reach data through a global: this pointer is the
-// one piece of global mutable state, set for the duration of the time loop.
+// the handler writes out the CSV's buffered rows (CsvWriter::flushAfterCrash: write(2) only) and
+// says which component and when, and that the CSV holds the results so far. A signal handler can
+// only reach data through a global: this pointer is the one piece of global mutable state, set
+// for the duration of the time loop.
 struct CrashInfo {
   System::CallWatch watch;
   std::vector<std::string> names;
   std::string csv;
+  CsvWriter* writer = nullptr;  // its buffered rows are written out by the handler
 };
 std::atomic<const CrashInfo*> gCrashInfo{nullptr};
 
@@ -147,6 +149,7 @@ void crashHandler(int sig) {
   const CrashInfo* info = gCrashInfo.load();
   const char* what = sig == SIGSEGV ? "SIGSEGV" : sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE" : sig == SIGILL ? "SIGILL" : "SIGABRT";
   if (info) {
+    if (info->writer) info->writer->flushAfterCrash();
     const int slave = info->watch.slave.load();
     writeStr("\nerror: ");
     if (slave >= 0 && static_cast<std::size_t>(slave) < info->names.size()) {
@@ -367,8 +370,10 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     std::uint64_t stepsAtStart = checkpoint ? checkpoint->steps : 0, lastCheckpointSteps = stepsAtStart;
     Ticks tAtStart = checkpoint ? checkpoint->t : ss.start;
     bool progressShown = false;
+    // The clock only when something uses it (a clock read per step is a measurable share of a cheap step).
+    const bool needClock = opt.progress || (checkpoints && cs.checkpointSeconds > 0);
     auto afterStep = [&](const StepPoint& p) {
-      const auto now = std::chrono::steady_clock::now();
+      const auto now = needClock ? std::chrono::steady_clock::now() : wall0;
       if (opt.progress && (now - lastProgress > std::chrono::milliseconds(250) || p.t == ss.stop)) {
         lastProgress = now;
         const double wall = std::chrono::duration<double>(now - wall0).count();
@@ -392,9 +397,10 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
       c.t = p.t;
       c.h = p.h;
       c.steps = p.steps;
+      csv.flush();  // the file must hold csvBytes before the checkpoint says so
       c.csvBytes = csv.bytes();
       c.csvRows = csv.rows();
-      c.wallSeconds = wallBefore + std::chrono::duration<double>(now - wall0).count();
+      c.wallSeconds = wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       c.engine = engine.saveState();
       for (auto& s : slaves) {
         auto state = s->saveState();
@@ -425,6 +431,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     }
     CrashInfo crash;
     crash.csv = csvPath.string();
+    crash.writer = &csv;
     for (auto& s : slaves) crash.names.push_back(s->name());
     system.setCallWatch(&crash.watch);
     SimulationResult r;
