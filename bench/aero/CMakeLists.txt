@@ -2,3 +2,6 @@
 # with gmsh and runs it; results go to docs/benchmarks.md by hand.
 add_executable(aero_bench aero_bench.cpp)
 target_link_libraries(aero_bench PRIVATE flexflight_aero_core)
+# Peer case ../shared/bench/diamond-wing-m2 (steady M 2 diamond wing vs rhoCentralFoam): run_diamond.sh.
+add_executable(aero_diamond_wing diamond_wing.cpp)
+target_link_libraries(aero_diamond_wing PRIVATE flexflight_aero_core)

@@ -1,0 +1,182 @@
+// Peer benchmark (timed, not a test): steady Mach 2 inviscid flow past the diamond half wing of
+// ../shared/bench/diamond-wing-m2 (OpenFOAM rhoCentralFoam measured there: 165 s serial until the
+// drag stays within 0.1 % of its final value, Fx = 5.163e-3). Same non-dimensionalisation as the
+// OpenFOAM case: p = 1, rho = 1.4 (c = 1), |U| = 2, drag = Fx on the half wing with p_ref = 1.
+// Local pseudo-time stepping with LU-SGS and CFL ramping, second order; the run goes to a deep
+// residual drop, then the iteration after which the drag stays within `tol` of its final value
+// is found from the history and its wall time reported.
+// usage: diamond_wing <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C]
+//                     [--cfl-max C] [--growth G] [--tol T] [--csv file] [--threads 1,2]
+//                     [--sweep levels|blocks]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flexflight/aero/solver.hpp"
+
+using namespace flexflight::aero;
+
+namespace {
+long statusKiB(const char* field) {
+  std::ifstream f("/proc/self/status");
+  std::string key;
+  long v = 0;
+  while (f >> key) {
+    if (key == field) {
+      f >> v;
+      return v;
+    }
+    f.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+struct Sample {
+  int iteration;
+  double wall, residual, cfl, Fx, Fy, Fz;
+};
+
+struct RunResult {
+  std::vector<Sample> hist;
+  double setup_wall = 0;  // Solver construction (renumbering, dual metrics) + initial state
+  long rss_growth_kib = 0;
+  int iterations = 0;
+  double residual_drop = 0;
+};
+
+const char* arg(int& k, int argc, char** argv) {
+  if (k + 1 >= argc) {
+    std::fprintf(stderr, "diamond_wing: option %s needs a value\n", argv[k]);
+    std::exit(2);
+  }
+  return argv[++k];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr,
+                 "usage: %s <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C] [--cfl-max C]"
+                 " [--growth G] [--tol T] [--csv file] [--threads 1,2] [--sweep levels|blocks]\n",
+                 argv[0]);
+    return 2;
+  }
+  const std::string path = argv[1];
+  SolverOptions opt;  // Roe, second order, Venkatakrishnan, LU-SGS
+  int max_iter = 3000;
+  double orders = 8, tol = 1e-3;
+  std::string csv;
+  std::vector<int> threads{1, 2};
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--flux") opt.flux = fluxSchemeFromName(arg(k, argc, argv));
+    else if (a == "--max-iter") max_iter = std::atoi(arg(k, argc, argv));
+    else if (a == "--orders") orders = std::atof(arg(k, argc, argv));
+    else if (a == "--cfl") opt.cfl = std::atof(arg(k, argc, argv));
+    else if (a == "--cfl-max") opt.cfl_max = std::atof(arg(k, argc, argv));
+    else if (a == "--growth") opt.cfl_growth = std::atof(arg(k, argc, argv));
+    else if (a == "--tol") tol = std::atof(arg(k, argc, argv));
+    else if (a == "--csv") csv = arg(k, argc, argv);
+    else if (a == "--sweep") {
+      const std::string v = arg(k, argc, argv);
+      if (v != "levels" && v != "blocks") {
+        std::fprintf(stderr, "diamond_wing: --sweep '%s' unknown, use levels or blocks\n", v.c_str());
+        return 2;
+      }
+      opt.sweep_parallel = v == "blocks" ? SweepParallel::Blocks : SweepParallel::Levels;
+    }
+    else if (a == "--threads") {
+      threads.clear();
+      std::stringstream ss(arg(k, argc, argv));
+      std::string t;
+      while (std::getline(ss, t, ',')) threads.push_back(std::atoi(t.c_str()));
+    } else {
+      std::fprintf(stderr, "diamond_wing: unknown option '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+
+  const long rss0 = statusKiB("VmRSS:");
+  const auto tr0 = std::chrono::steady_clock::now();
+  const Mesh mesh = readGmsh(path);
+  const double read_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - tr0).count();
+  const int cells = mesh.nCells();
+  // OpenFOAM case units: p = 1, T = 1 with the forwardStep gas -> rho = 1.4, c = 1; M = 2.
+  FreeStream inf;
+  inf.rho = 1.4;
+  inf.V = {2.0, 0.0, 0.0};
+  inf.p = 1.0;
+  const double q = 0.5 * inf.rho * 4.0, S_ref = 0.5;
+
+  std::printf("mesh %s: %d cells, %d nodes; read %.2f s\n", path.c_str(), cells, int(mesh.x.size()), read_wall);
+  std::printf("flux %s, order %d, LU-SGS sweeps %s, cfl %g -> %g (x%g), stop at %g decades or %d iterations, "
+              "tolerance %g\n",
+              opt.flux == FluxScheme::Roe ? "roe" : "ausm+up", opt.order,
+              opt.sweep_parallel == SweepParallel::Blocks ? "blocks" : "levels", opt.cfl, opt.cfl_max,
+              opt.cfl_growth, orders, max_iter, tol);
+
+  std::vector<RunResult> runs;
+  for (int nt : threads) {
+    RunResult rr;
+    opt.threads = nt;
+    const long rssa = statusKiB("VmRSS:");
+    const auto t0 = std::chrono::steady_clock::now();
+    Solver s(Mesh(mesh), opt, inf);
+    s.setBoundary("inlet", BoundaryKind::SupersonicInflow);
+    s.setBoundary("outlet", BoundaryKind::SupersonicOutflow);
+    s.setBoundary("symmetry", BoundaryKind::Symmetry);
+    // Sides and top: the bow waves leave through them (Mach angle 30 deg), so a characteristic
+    // far field, not an imposed free stream that would reflect them.
+    s.setBoundary("farfield", BoundaryKind::FarField);
+    s.setBoundary("body", BoundaryKind::SlipWall);
+    s.initializeFreeStream();
+    const auto t1 = std::chrono::steady_clock::now();
+    rr.setup_wall = std::chrono::duration<double>(t1 - t0).count();
+    rr.rss_growth_kib = statusKiB("VmRSS:") - rssa;
+    const auto res = s.solveSteady(max_iter, orders, [&](const IterationRecord& r) {
+      const Loads L = s.loads({"body"}, {0, 0, 0}, inf.p);
+      const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      rr.hist.push_back({r.iteration, w, r.residual, r.cfl, L.force[0], L.force[1], L.force[2]});
+    });
+    rr.iterations = res.iterations;
+    rr.residual_drop = std::log10(res.residual0 / res.residual);
+    const double D = rr.hist.back().Fx;
+    // First iteration after which |D_i - D| <= tol |D| for every later i.
+    std::size_t k = rr.hist.size();
+    while (k > 0 && std::fabs(rr.hist[k - 1].Fx - D) <= tol * std::fabs(D)) --k;
+    const Sample& settled = rr.hist[k < rr.hist.size() ? k : rr.hist.size() - 1];
+    std::printf(
+        "threads %d: setup %.2f s; %d iterations (%.2f decades, converged %s) in %.2f s = %.3f us/cell/it;\n"
+        "  drag Fx = %.6e (Cd = %.6e, Fy = %.2e, Fz = %.4e); settled within %.2g %% at iteration %d, "
+        "%.2f s solve (%.2f s incl. read + setup)\n",
+        nt, rr.setup_wall, rr.iterations, rr.residual_drop, res.converged ? "yes" : "no", rr.hist.back().wall,
+        1e6 * rr.hist.back().wall / (rr.iterations > 0 ? rr.iterations : 1) / cells, D, D / (q * S_ref),
+        rr.hist.back().Fy, rr.hist.back().Fz, 100 * tol, settled.iteration, settled.wall,
+        settled.wall + rr.setup_wall + read_wall);
+    std::printf("  memory: solver+mesh copy RSS growth %.0f B per cell\n", 1024.0 * rr.rss_growth_kib / cells);
+    std::fflush(stdout);
+    if (!csv.empty() && runs.empty()) {
+      std::ofstream f(csv);
+      f << "iteration,wall_s,residual,cfl,Fx,Fy,Fz\n";
+      f.precision(12);
+      for (const Sample& h : rr.hist)
+        f << h.iteration << ',' << h.wall << ',' << h.residual << ',' << h.cfl << ',' << h.Fx << ',' << h.Fy << ','
+          << h.Fz << '\n';
+    }
+    runs.push_back(std::move(rr));
+  }
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    const double a = runs[0].hist.back().Fx, b = runs[r].hist.back().Fx;
+    std::printf("drag threads %d vs %d: relative difference %.3e (%s)\n", threads[0], threads[r],
+                std::fabs(a - b) / std::fabs(a), a == b ? "bitwise equal" : "differs");
+  }
+  std::printf("memory: process peak RSS %.0f B per cell (baseline before mesh read %ld KiB)\n",
+              1024.0 * statusKiB("VmHWM:") / cells, rss0);
+  return 0;
+}
