@@ -28,7 +28,8 @@ function(flexflight_add_fmu)
     DEPENDS ${xml} ${PROJECT_SOURCE_DIR}/fmi2/tools/generate_variables.py
     COMMENT "Generating value references of ${F_NAME} from ${F_XML}")
 
-  add_library(${F_NAME}_model STATIC ${F_SOURCES} ${FLEXFLIGHT_FMI2_SOURCES} ${gen_base}.cpp ${gen_base}.hpp)
+  add_library(${F_NAME}_model STATIC ${F_SOURCES} $<TARGET_OBJECTS:flexflight_fmi2_objects> ${gen_base}.cpp
+              ${gen_base}.hpp)
   target_include_directories(${F_NAME}_model PUBLIC ${gen_dir})
   target_link_libraries(${F_NAME}_model PUBLIC flexflight_fmi2 ${F_LIBRARIES})
   set_target_properties(${F_NAME}_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

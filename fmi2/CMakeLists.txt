@@ -1,7 +1,9 @@
 # FMI 2.0 boundary: C API headers (written from the standard) and the slave framework.
-# The framework's sources are compiled into each FMU's <name>_model library (flexflight_add_fmu),
-# because they call that FMU's generated modelInfo() and createModel().
+# The framework is compiled once, as objects that go into each FMU's <name>_model archive
+# (flexflight_add_fmu): they call that FMU's generated modelInfo() and createModel(), which the
+# same archive defines.
 add_library(flexflight_fmi2 INTERFACE)
 target_include_directories(flexflight_fmi2 INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-set(FLEXFLIGHT_FMI2_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/fmi2_functions.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/model.cpp
-    CACHE INTERNAL "slave framework sources")
+add_library(flexflight_fmi2_objects OBJECT src/fmi2_functions.cpp src/model.cpp)
+target_link_libraries(flexflight_fmi2_objects PRIVATE flexflight_fmi2)
+set_target_properties(flexflight_fmi2_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
