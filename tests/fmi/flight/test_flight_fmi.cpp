@@ -15,34 +15,15 @@
 #include "flexflight/flight/flight_core.hpp"
 #include "flight_variables.hpp"
 #include "fmi2/fmi2Functions.h"
+#include "fmi_test_log.hpp"
 
 namespace vr = flexflight::fmu::flight::vr;
 namespace fl = flexflight::flight;
 
 namespace {
 
-struct Log {
-  std::vector<std::string> messages;
-  bool contains(const std::string& s) const {
-    for (const auto& m : messages)
-      if (m.find(s) != std::string::npos) return true;
-    return false;
-  }
-  std::string all() const {
-    std::string s;
-    for (const auto& m : messages) s += m + "\n";
-    return s;
-  }
-};
-
-void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status, fmi2String, fmi2String message, ...) {
-  char buf[4096];
-  va_list args;
-  va_start(args, message);
-  std::vsnprintf(buf, sizeof buf, message, args);
-  va_end(args);
-  static_cast<Log*>(env)->messages.emplace_back(buf);
-}
+using flexflight::test::Log;
+using flexflight::test::logger;
 
 // Every Real output of flight.xml, in model-description order.
 const std::vector<fmi2ValueReference> kOutputs = {vr::x,

@@ -11,32 +11,15 @@
 #include <vector>
 
 #include "fmi2/fmi2Functions.h"
+#include "fmi_test_log.hpp"
 #include "probe_variables.hpp"
 
 namespace vr = flexflight::fmu::probe::vr;
 
 namespace {
 
-struct Log {
-  std::vector<std::string> messages;
-  std::vector<fmi2Status> statuses;
-  bool contains(const std::string& s) const {
-    for (const auto& m : messages)
-      if (m.find(s) != std::string::npos) return true;
-    return false;
-  }
-};
-
-void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2String, fmi2String message, ...) {
-  char buf[2048];
-  va_list args;
-  va_start(args, message);
-  std::vsnprintf(buf, sizeof buf, message, args);
-  va_end(args);
-  auto* log = static_cast<Log*>(env);
-  log->messages.emplace_back(buf);
-  log->statuses.push_back(status);
-}
+using flexflight::test::Log;
+using flexflight::test::logger;
 
 class Probe {
  public:

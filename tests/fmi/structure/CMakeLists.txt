@@ -7,3 +7,4 @@ target_compile_definitions(structure_fmu_tests PRIVATE
 # The default model file is a build product of the structure FMU.
 add_dependencies(structure_fmu_tests structure_package)
 gtest_discover_tests(structure_fmu_tests)
+target_include_directories(structure_fmu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -17,6 +17,7 @@
 #include "flexflight/structure/mode_import.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
 #include "fmi2/fmi2Functions.h"
+#include "fmi_test_log.hpp"
 #include "structure_variables.hpp"
 
 namespace vr = flexflight::fmu::structure::vr;
@@ -24,28 +25,8 @@ namespace st = flexflight::structure;
 
 namespace {
 
-struct Log {
-  std::vector<std::string> messages;
-  bool contains(const std::string& s) const {
-    for (const auto& m : messages)
-      if (m.find(s) != std::string::npos) return true;
-    return false;
-  }
-  std::string all() const {
-    std::string r;
-    for (const auto& m : messages) r += m + "\n";
-    return r;
-  }
-};
-
-void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status, fmi2String, fmi2String message, ...) {
-  char buf[4096];
-  va_list args;
-  va_start(args, message);
-  std::vsnprintf(buf, sizeof buf, message, args);
-  va_end(args);
-  static_cast<Log*>(env)->messages.emplace_back(buf);
-}
+using flexflight::test::Log;
+using flexflight::test::logger;
 
 class Fmu {
  public:
