@@ -1,8 +1,8 @@
 // The FMI 2.0 Co-Simulation API, implemented once for every FlexFlight FMU.
 //
-// Owns the FMI state machine (FMI 2.0.x section 4.2.4), value-reference lookup, causality and
-// variability checks, NaN/Inf rejection, logging through the importer's callback, and FMU-state
-// snapshots. The model (flexflight::fmi2::Model) holds the physics adapter and nothing of this.
+// Lifecycle, value access with causality and variability checks and NaN/Inf rejection, doStep,
+// status; the instance and its state machine are in instance.hpp, FMU-state snapshots in
+// fmu_state.cpp. The model (flexflight::fmi2::Model) holds the physics adapter and nothing of this.
 // All state lives in the Instance behind fmi2Component: no global mutable state.
 #include <algorithm>
 #include <cmath>
@@ -18,152 +18,14 @@
 
 #include "fmi2/fmi2Functions.h"
 #include "fmi2/slave.hpp"
+#include "instance.hpp"
 #include "names.hpp"
 
 namespace ff = flexflight::fmi2;
 
+using namespace flexflight::fmi2::detail;
+
 namespace {
-
-enum class State : unsigned {
-  instantiated = 1u << 0,
-  initializationMode = 1u << 1,
-  stepComplete = 1u << 2,
-  stepInProgress = 1u << 3,
-  stepFailed = 1u << 4,
-  stepCanceled = 1u << 5,
-  terminated = 1u << 6,
-  error = 1u << 7,
-  fatal = 1u << 8,
-};
-
-constexpr unsigned mask(std::initializer_list<State> states) {
-  unsigned m = 0;
-  for (State s : states) m |= static_cast<unsigned>(s);
-  return m;
-}
-
-// Where each call is allowed (FMI 2.0 CS state machine, table in section 4.2.4).
-constexpr unsigned kAfterInstantiation =
-    mask({State::instantiated, State::initializationMode, State::stepComplete, State::stepFailed, State::stepCanceled,
-          State::terminated, State::error});
-constexpr unsigned kGettable = mask({State::initializationMode, State::stepComplete, State::stepFailed,
-                                     State::stepCanceled, State::terminated, State::error});
-constexpr unsigned kSettable = mask({State::instantiated, State::initializationMode, State::stepComplete});
-constexpr unsigned kStatusQuery =
-    mask({State::stepComplete, State::stepInProgress, State::stepFailed, State::terminated});
-
-const char* stateName(State s) {
-  switch (s) {
-    case State::instantiated: return "instantiated";
-    case State::initializationMode: return "initializationMode";
-    case State::stepComplete: return "stepComplete";
-    case State::stepInProgress: return "stepInProgress";
-    case State::stepFailed: return "stepFailed";
-    case State::stepCanceled: return "stepCanceled";
-    case State::terminated: return "terminated";
-    case State::error: return "error";
-    case State::fatal: return "fatal";
-  }
-  return "?";
-}
-
-
-// A complete snapshot: framework state, every bound variable, the model's internal state.
-struct Snapshot {
-  State state;
-  double time;
-  bool dirty;
-  bool terminateRequested;
-  std::vector<std::uint8_t> variables;  // bound values, in table order
-  std::vector<double> inputDerivatives;
-  double inputDerivativeTime;
-  std::vector<std::uint8_t> model;
-};
-
-struct Instance {
-  std::string name;
-  fmi2CallbackLogger logger = nullptr;
-  fmi2ComponentEnvironment env = nullptr;
-  bool loggingOn = false;
-  std::vector<bool> categoryOn;  // parallel to modelInfo().logCategories
-  std::string resourceDir;
-  State state = State::instantiated;
-  std::unique_ptr<ff::Model> model;
-  double tStart = 0.0;
-  double time = 0.0;
-  bool stopTimeDefined = false;
-  double tStop = 0.0;
-  bool dirty = true;  // inputs/parameters changed since outputs were last computed
-  fmi2Status lastStepStatus = fmi2OK;
-
-  void log(fmi2Status status, const char* category, const std::string& msg) const {
-    if (!logger) return;
-    const bool always = status == fmi2Error || status == fmi2Fatal || status == fmi2Warning;
-    if (!always) {
-      if (!loggingOn) return;
-      const ff::ModelInfo& info = ff::modelInfo();
-      bool on = false;
-      for (std::size_t i = 0; i < info.nLogCategories; ++i)
-        if (std::strcmp(info.logCategories[i], category) == 0) on = categoryOn[i];
-      if (!on) return;
-    }
-    // The message is a printf format for the importer: escape '%' so it prints verbatim.
-    std::string escaped;
-    for (char ch : msg) {
-      escaped += ch;
-      if (ch == '%') escaped += '%';
-    }
-    logger(env, name.c_str(), status, category, escaped.c_str());
-  }
-  void error(const std::string& msg) const { log(fmi2Error, "logStatusError", msg); }
-};
-
-Instance* asInstance(fmi2Component c) {
-  return static_cast<Instance*>(c);
-}
-
-// Checks that `call` is allowed now; logs and returns false otherwise.
-bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
-  if (!inst) return false;
-  if (static_cast<unsigned>(inst->state) & allowedMask) return true;
-  inst->error(std::string(call) + ": not allowed in state '" + stateName(inst->state) + "'");
-  return false;
-}
-
-const ff::VariableInfo* lookup(fmi2ValueReference vr, ff::Type type) {
-  const ff::ModelInfo& info = ff::modelInfo();
-  for (std::size_t i = 0; i < info.nVariables; ++i)
-    if (info.variables[i].vr == vr && info.variables[i].type == type) return &info.variables[i];
-  return nullptr;
-}
-
-
-// Runs f, mapping exceptions to FMI statuses; a failure inside the model moves to `onError`.
-template <class F>
-fmi2Status guarded(Instance* inst, const char* call, F&& f, State onError = State::error) {
-  try {
-    return f();
-  } catch (const ff::Discard& e) {
-    inst->log(fmi2Discard, "logStatusDiscard", std::string(call) + ": " + e.what());
-    return fmi2Discard;
-  } catch (const ff::Error& e) {
-    inst->error(std::string(call) + ": " + e.what());
-    inst->state = onError;
-    return fmi2Error;
-  } catch (const std::bad_alloc&) {
-    inst->log(fmi2Fatal, "logStatusFatal", std::string(call) + ": out of memory");
-    inst->state = State::fatal;
-    return fmi2Fatal;
-  } catch (const std::exception& e) {
-    inst->error(std::string(call) + ": " + e.what());
-    inst->state = onError;
-    return fmi2Error;
-  } catch (...) {
-    inst->error(std::string(call) + ": unknown exception");
-    inst->state = onError;
-    return fmi2Error;
-  }
-}
 
 // Decodes file:// URIs (RFC 8089 forms file:///p, file:/p, file://localhost/p, %-escapes).
 std::string uriToPath(const char* uri) {
@@ -278,11 +140,15 @@ fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi
   const auto& b = inst->model->bindings();
   for (size_t i = 0; i < nvr; ++i) {
     void* p = b[vr[i]].ptr;
-    if constexpr (std::is_same_v<T, fmi2Real>) *static_cast<double*>(p) = value[i];
-    else if constexpr (std::is_same_v<T, fmi2String>) *static_cast<std::string*>(p) = value[i];
+    if constexpr (std::is_same_v<T, fmi2Real>)
+      *static_cast<double*>(p) = value[i];
+    else if constexpr (std::is_same_v<T, fmi2String>)
+      *static_cast<std::string*>(p) = value[i];
     // fmi2Integer and fmi2Boolean are both int: the variable's type decides the storage.
-    else if (type == ff::Type::Boolean) *static_cast<bool*>(p) = value[i] != fmi2False;
-    else *static_cast<int*>(p) = value[i];
+    else if (type == ff::Type::Boolean)
+      *static_cast<bool*>(p) = value[i] != fmi2False;
+    else
+      *static_cast<int*>(p) = value[i];
   }
   if (nvr > 0) inst->dirty = true;
   return fmi2OK;
@@ -323,77 +189,18 @@ fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi
       return fmi2Error;
     }
     const void* p = b[vr[i]].ptr;
-    if constexpr (std::is_same_v<T, fmi2Real>) value[i] = *static_cast<const double*>(p);
-    else if constexpr (std::is_same_v<T, fmi2String>) value[i] = static_cast<const std::string*>(p)->c_str();
+    if constexpr (std::is_same_v<T, fmi2Real>)
+      value[i] = *static_cast<const double*>(p);
+    else if constexpr (std::is_same_v<T, fmi2String>)
+      value[i] = static_cast<const std::string*>(p)->c_str();
     // fmi2Integer and fmi2Boolean are both int: the variable's type decides the storage.
-    else if (type == ff::Type::Boolean) value[i] = *static_cast<const bool*>(p) ? fmi2True : fmi2False;
-    else value[i] = *static_cast<const int*>(p);
+    else if (type == ff::Type::Boolean)
+      value[i] = *static_cast<const bool*>(p) ? fmi2True : fmi2False;
+    else
+      value[i] = *static_cast<const int*>(p);
   }
   return fmi2OK;
 }
-
-void snapshotVariables(const ff::Model& model, ff::StateWriter& w) {
-  const ff::ModelInfo& info = ff::modelInfo();
-  const auto& b = model.bindings();
-  for (std::size_t i = 0; i < info.nVariables; ++i) {
-    const ff::VariableInfo& v = info.variables[i];
-    const void* p = b[v.vr].ptr;
-    switch (v.type) {
-      case ff::Type::Real: w.put(*static_cast<const double*>(p)); break;
-      case ff::Type::Integer: w.put(*static_cast<const int*>(p)); break;
-      case ff::Type::Boolean: w.put(*static_cast<const bool*>(p)); break;
-      case ff::Type::String: w.put(*static_cast<const std::string*>(p)); break;
-    }
-  }
-}
-
-void restoreVariables(ff::Model& model, ff::StateReader& r) {
-  const ff::ModelInfo& info = ff::modelInfo();
-  const auto& b = model.bindings();
-  for (std::size_t i = 0; i < info.nVariables; ++i) {
-    const ff::VariableInfo& v = info.variables[i];
-    void* p = b[v.vr].ptr;
-    switch (v.type) {
-      case ff::Type::Real: r.get(*static_cast<double*>(p)); break;
-      case ff::Type::Integer: r.get(*static_cast<int*>(p)); break;
-      case ff::Type::Boolean: r.get(*static_cast<bool*>(p)); break;
-      case ff::Type::String: r.get(*static_cast<std::string*>(p)); break;
-    }
-  }
-}
-
-Snapshot takeSnapshot(const Instance* inst) {
-  Snapshot s;
-  s.state = inst->state;
-  s.time = inst->time;
-  s.dirty = inst->dirty;
-  s.terminateRequested = inst->model->terminateRequested();
-  ff::StateWriter vars;
-  snapshotVariables(*inst->model, vars);
-  s.variables = std::move(vars.bytes());
-  s.inputDerivatives = inst->model->inputDerivatives();
-  s.inputDerivativeTime = inst->model->inputDerivativeTime();
-  ff::StateWriter m;
-  inst->model->saveState(m);
-  s.model = std::move(m.bytes());
-  return s;
-}
-
-void applySnapshot(Instance* inst, const Snapshot& s) {
-  ff::StateReader vars(s.variables.data(), s.variables.size());
-  restoreVariables(*inst->model, vars);
-  ff::StateReader m(s.model.data(), s.model.size());
-  inst->model->loadState(m);
-  inst->model->inputDerivatives() = s.inputDerivatives;
-  inst->model->inputDerivativeTime() = s.inputDerivativeTime;
-  inst->model->setTerminateRequested(s.terminateRequested);
-  inst->state = s.state;
-  inst->time = s.time;
-  inst->dirty = s.dirty;
-}
-
-// Serialized layout: magic, GUID, then the snapshot fields.
-constexpr std::uint32_t kMagic = 0x31534646;  // "FFS1"
 
 }  // namespace
 
@@ -558,136 +365,6 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 }
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
   return setValues(c, "fmi2SetString", ff::Type::String, vr, nvr, value);
-}
-
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
-  Instance* inst = asInstance(c);
-  if (!allowed(inst, "fmi2GetFMUstate", kAfterInstantiation)) return fmi2Error;
-  if (!state) {
-    inst->error("fmi2GetFMUstate: null FMUstate pointer");
-    return fmi2Error;
-  }
-  return guarded(
-      inst, "fmi2GetFMUstate",
-      [&] {
-        auto snap = std::make_unique<Snapshot>(takeSnapshot(inst));
-        if (*state) delete static_cast<Snapshot*>(*state);  // the standard lets the importer reuse a state
-        *state = snap.release();
-        return fmi2OK;
-      },
-      inst->state);
-}
-
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
-  Instance* inst = asInstance(c);
-  if (!allowed(inst, "fmi2SetFMUstate", kAfterInstantiation)) return fmi2Error;
-  if (!state) {
-    inst->error("fmi2SetFMUstate: null FMUstate");
-    return fmi2Error;
-  }
-  return guarded(inst, "fmi2SetFMUstate", [&] {
-    applySnapshot(inst, *static_cast<const Snapshot*>(state));
-    return fmi2OK;
-  });
-}
-
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
-  Instance* inst = asInstance(c);
-  if (!allowed(inst, "fmi2FreeFMUstate", kAfterInstantiation)) return fmi2Error;
-  if (state && *state) {
-    delete static_cast<Snapshot*>(*state);
-    *state = nullptr;
-  }
-  return fmi2OK;
-}
-
-namespace {
-std::vector<std::uint8_t> serialize(const Snapshot& s) {
-  ff::StateWriter w;
-  w.put(kMagic);
-  w.put(std::string(ff::modelInfo().guid));
-  w.put(static_cast<unsigned>(s.state));
-  w.put(s.time);
-  w.put(s.dirty);
-  w.put(s.terminateRequested);
-  w.put(s.variables);
-  w.put(s.inputDerivatives);
-  w.put(s.inputDerivativeTime);
-  w.put(s.model);
-  return std::move(w.bytes());
-}
-}  // namespace
-
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
-  Instance* inst = asInstance(c);
-  if (!allowed(inst, "fmi2SerializedFMUstateSize", kAfterInstantiation)) return fmi2Error;
-  if (!state || !size) {
-    inst->error("fmi2SerializedFMUstateSize: null FMUstate or size pointer");
-    return fmi2Error;
-  }
-  return guarded(
-      inst, "fmi2SerializedFMUstateSize",
-      [&] {
-        *size = serialize(*static_cast<const Snapshot*>(state)).size();
-        return fmi2OK;
-      },
-      inst->state);
-}
-
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
-  Instance* inst = asInstance(c);
-  if (!allowed(inst, "fmi2SerializeFMUstate", kAfterInstantiation)) return fmi2Error;
-  if (!state || !bytes) {
-    inst->error("fmi2SerializeFMUstate: null FMUstate or buffer");
-    return fmi2Error;
-  }
-  return guarded(
-      inst, "fmi2SerializeFMUstate",
-      [&] {
-        const auto data = serialize(*static_cast<const Snapshot*>(state));
-        if (size < data.size())
-          throw ff::Error("buffer of " + std::to_string(size) + " bytes is smaller than the state (" +
-                          std::to_string(data.size()) + " bytes, see fmi2SerializedFMUstateSize)");
-        std::memcpy(bytes, data.data(), data.size());
-        return fmi2OK;
-      },
-      inst->state);
-}
-
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
-  Instance* inst = asInstance(c);
-  if (!allowed(inst, "fmi2DeSerializeFMUstate", kAfterInstantiation)) return fmi2Error;
-  if (!state || (!bytes && size > 0)) {
-    inst->error("fmi2DeSerializeFMUstate: null buffer or FMUstate pointer");
-    return fmi2Error;
-  }
-  return guarded(
-      inst, "fmi2DeSerializeFMUstate",
-      [&] {
-        ff::StateReader r(reinterpret_cast<const std::uint8_t*>(bytes), size);
-        std::uint32_t magic = 0;
-        r.get(magic);
-        if (magic != kMagic) throw ff::Error("the bytes are not a serialized FlexFlight FMU state");
-        std::string guid;
-        r.get(guid);
-        if (guid != ff::modelInfo().guid)
-          throw ff::Error("the state was serialized by another FMU (GUID " + guid + ")");
-        auto s = std::make_unique<Snapshot>();
-        unsigned st = 0;
-        r.get(st);
-        s->state = static_cast<State>(st);
-        r.get(s->time);
-        r.get(s->dirty);
-        r.get(s->terminateRequested);
-        r.get(s->variables);
-        r.get(s->inputDerivatives);
-        r.get(s->inputDerivativeTime);
-        r.get(s->model);
-        if (*state) delete static_cast<Snapshot*>(*state);
-        *state = s.release();
-        return fmi2OK;
-      },
-      inst->state);
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2ValueReference[],

@@ -5,7 +5,6 @@
 
 namespace flexflight::fmi2 {
 
-
 void Model::bindAny(unsigned vr, Type type, void* ptr) {
   // The generated table is the truth: a binding must name a declared variable of the same type.
   const ModelInfo& info = modelInfo();

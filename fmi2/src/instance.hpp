@@ -1,0 +1,159 @@
+// The FMU instance behind an fmi2Component, the FMI 2.0 CS state machine and the error mapping
+// shared by the fmi2 functions (private to fmi2/src).
+#pragma once
+
+#include <cstring>
+#include <exception>
+#include <initializer_list>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "fmi2/fmi2Functions.h"
+#include "fmi2/slave.hpp"
+
+namespace flexflight::fmi2::detail {
+
+namespace ff = flexflight::fmi2;
+
+enum class State : unsigned {
+  instantiated = 1u << 0,
+  initializationMode = 1u << 1,
+  stepComplete = 1u << 2,
+  stepInProgress = 1u << 3,
+  stepFailed = 1u << 4,
+  stepCanceled = 1u << 5,
+  terminated = 1u << 6,
+  error = 1u << 7,
+  fatal = 1u << 8,
+};
+
+constexpr unsigned mask(std::initializer_list<State> states) {
+  unsigned m = 0;
+  for (State s : states) m |= static_cast<unsigned>(s);
+  return m;
+}
+
+// Where each call is allowed (FMI 2.0 CS state machine, table in section 4.2.4).
+constexpr unsigned kAfterInstantiation =
+    mask({State::instantiated, State::initializationMode, State::stepComplete, State::stepFailed, State::stepCanceled,
+          State::terminated, State::error});
+constexpr unsigned kGettable = mask({State::initializationMode, State::stepComplete, State::stepFailed,
+                                     State::stepCanceled, State::terminated, State::error});
+constexpr unsigned kSettable = mask({State::instantiated, State::initializationMode, State::stepComplete});
+constexpr unsigned kStatusQuery =
+    mask({State::stepComplete, State::stepInProgress, State::stepFailed, State::terminated});
+
+inline const char* stateName(State s) {
+  switch (s) {
+    case State::instantiated: return "instantiated";
+    case State::initializationMode: return "initializationMode";
+    case State::stepComplete: return "stepComplete";
+    case State::stepInProgress: return "stepInProgress";
+    case State::stepFailed: return "stepFailed";
+    case State::stepCanceled: return "stepCanceled";
+    case State::terminated: return "terminated";
+    case State::error: return "error";
+    case State::fatal: return "fatal";
+  }
+  return "?";
+}
+
+// A complete snapshot: framework state, every bound variable, the model's internal state.
+struct Snapshot {
+  State state;
+  double time;
+  bool dirty;
+  bool terminateRequested;
+  std::vector<std::uint8_t> variables;  // bound values, in table order
+  std::vector<double> inputDerivatives;
+  double inputDerivativeTime;
+  std::vector<std::uint8_t> model;
+};
+
+struct Instance {
+  std::string name;
+  fmi2CallbackLogger logger = nullptr;
+  fmi2ComponentEnvironment env = nullptr;
+  bool loggingOn = false;
+  std::vector<bool> categoryOn;  // parallel to modelInfo().logCategories
+  std::string resourceDir;
+  State state = State::instantiated;
+  std::unique_ptr<ff::Model> model;
+  double tStart = 0.0;
+  double time = 0.0;
+  bool stopTimeDefined = false;
+  double tStop = 0.0;
+  bool dirty = true;  // inputs/parameters changed since outputs were last computed
+  fmi2Status lastStepStatus = fmi2OK;
+
+  void log(fmi2Status status, const char* category, const std::string& msg) const {
+    if (!logger) return;
+    const bool always = status == fmi2Error || status == fmi2Fatal || status == fmi2Warning;
+    if (!always) {
+      if (!loggingOn) return;
+      const ff::ModelInfo& info = ff::modelInfo();
+      bool on = false;
+      for (std::size_t i = 0; i < info.nLogCategories; ++i)
+        if (std::strcmp(info.logCategories[i], category) == 0) on = categoryOn[i];
+      if (!on) return;
+    }
+    // The message is a printf format for the importer: escape '%' so it prints verbatim.
+    std::string escaped;
+    for (char ch : msg) {
+      escaped += ch;
+      if (ch == '%') escaped += '%';
+    }
+    logger(env, name.c_str(), status, category, escaped.c_str());
+  }
+  void error(const std::string& msg) const { log(fmi2Error, "logStatusError", msg); }
+};
+
+inline Instance* asInstance(fmi2Component c) {
+  return static_cast<Instance*>(c);
+}
+
+// Checks that `call` is allowed now; logs and returns false otherwise.
+inline bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
+  if (!inst) return false;
+  if (static_cast<unsigned>(inst->state) & allowedMask) return true;
+  inst->error(std::string(call) + ": not allowed in state '" + stateName(inst->state) + "'");
+  return false;
+}
+
+inline const ff::VariableInfo* lookup(fmi2ValueReference vr, ff::Type type) {
+  const ff::ModelInfo& info = ff::modelInfo();
+  for (std::size_t i = 0; i < info.nVariables; ++i)
+    if (info.variables[i].vr == vr && info.variables[i].type == type) return &info.variables[i];
+  return nullptr;
+}
+
+// Runs f, mapping exceptions to FMI statuses; a failure inside the model moves to `onError`.
+template <class F>
+fmi2Status guarded(Instance* inst, const char* call, F&& f, State onError = State::error) {
+  try {
+    return f();
+  } catch (const ff::Discard& e) {
+    inst->log(fmi2Discard, "logStatusDiscard", std::string(call) + ": " + e.what());
+    return fmi2Discard;
+  } catch (const ff::Error& e) {
+    inst->error(std::string(call) + ": " + e.what());
+    inst->state = onError;
+    return fmi2Error;
+  } catch (const std::bad_alloc&) {
+    inst->log(fmi2Fatal, "logStatusFatal", std::string(call) + ": out of memory");
+    inst->state = State::fatal;
+    return fmi2Fatal;
+  } catch (const std::exception& e) {
+    inst->error(std::string(call) + ": " + e.what());
+    inst->state = onError;
+    return fmi2Error;
+  } catch (...) {
+    inst->error(std::string(call) + ": unknown exception");
+    inst->state = onError;
+    return fmi2Error;
+  }
+}
+
+}  // namespace flexflight::fmi2::detail
