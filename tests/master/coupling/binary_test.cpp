@@ -63,18 +63,6 @@ int waitExit(pid_t pid, bool* signaled = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-fftest::Rigid heavy() {
-  fftest::Rigid p;
-  p.m1 = 1;
-  p.m2 = 2;
-  p.k1 = 10;
-  p.k2 = 20;
-  p.c2 = 0.3;
-  p.F0 = 5;
-  p.w = 2;
-  p.nSub = 4;
-  return p;
-}
 
 }  // namespace
 
@@ -83,7 +71,7 @@ TEST(Checkpoint, KilledAndResumedRunGivesTheSameCsvBitwise) {
   const std::map<std::string, std::string> master{{"algorithm", "implicit"},  {"acceleration", "iqn-ils"},
                                                   {"extrapolation", "linear"}, {"relTol", "1e-9"},
                                                   {"outputInterval", "0.01"},  {"checkpointSteps", "2000"}};
-  const fs::path ssd = fftest::writeRigidScenario(dir, kFmus, heavy(), master, 60.0, 0.001);
+  const fs::path ssd = fftest::writeRigidScenario(dir, kFmus, fftest::heavy(4), master, 60.0, 0.001);
 
   // uninterrupted reference
   const pid_t ref = spawn({"run", ssd.string(), "--out", (dir / "ref").string(), "--no-plot", "--quiet"}, dir / "ref.log");

@@ -28,6 +28,20 @@ struct Rigid {
   int nSub = 20;
 };
 
+// Mass ratio r = m2/m1 = 2: explicit coupling of this pair is unstable, implicit must converge.
+inline Rigid heavy(int nSub = 20) {
+  Rigid p;
+  p.m1 = 1;
+  p.m2 = 2;
+  p.k1 = 10;
+  p.k2 = 20;
+  p.c2 = 0.3;
+  p.F0 = 5;
+  p.w = 2;
+  p.nSub = nSub;
+  return p;
+}
+
 inline std::string num(double v) {
   std::ostringstream s;
   s.precision(17);

@@ -92,17 +92,7 @@ Mono monolithicStep(const Rigid& p, double t, double h, double x, double v, doub
   return {x0 + (x1 - x0) * F, v0 + (v1 - v0) * F, F};
 }
 
-Rigid heavy() {  // r = 2: explicit coupling is unstable
-  Rigid p;
-  p.m1 = 1;
-  p.m2 = 2;
-  p.k1 = 10;
-  p.k2 = 20;
-  p.c2 = 0.3;
-  p.F0 = 5;
-  p.w = 2;
-  return p;
-}
+using fftest::heavy;
 
 }  // namespace
 
