@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Plots columns of a FlexFlight results CSV against time into a PNG.
+"""Plots columns of a FlexFlight results file (results.csv, or results.npy written with
+`flexflight run --format npy`) against time into a PNG.
 
-Usage: plot_csv.py RESULTS.csv OUT.png [COLUMN ...]
+Usage: plot_csv.py RESULTS.csv|RESULTS.npy OUT.png [COLUMN ...]
 
 Without COLUMN arguments every column except time is plotted (at most 36), one small panel per
 column ("component.variable" as its title) in a grid of up to three columns.
@@ -12,6 +13,12 @@ import sys
 
 
 def read(path):
+    if path.endswith(".npy"):
+        import numpy as np  # matplotlib needs numpy: present wherever plotting works
+        a = np.load(path)
+        if a.dtype.names is None:
+            raise ValueError(f"{path}: not a structured array of named columns")
+        return list(a.dtype.names), {h: a[h].astype(float).tolist() for h in a.dtype.names}
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     if not rows:

@@ -250,23 +250,63 @@ CouplingEngine::CouplingEngine(System& system, CouplingSettings settings)
   }
   stats_.slaveSeconds.assign(system_.size(), 0.0);
   saved_.resize(system_.size());
+  timers_.resize(system_.size());
+  auto batch = [&](std::vector<SourceBatch>& batches, std::size_t k) {
+    const Link& l = links_[k];
+    auto it = std::find_if(batches.begin(), batches.end(), [&](const SourceBatch& b) { return b.slave == l.from; });
+    if (it == batches.end()) it = batches.insert(batches.end(), SourceBatch{l.from, {}, {}});
+    it->vrs.push_back(l.fromVr);
+    it->links.push_back(k);
+  };
+  sourcesInto_.resize(system_.size());
+  for (std::size_t k = 0; k < links_.size(); ++k) {
+    batch(allSources_, k);
+    batch(sourcesInto_[links_[k].to], k);
+  }
 }
 
 CouplingEngine::~CouplingEngine() = default;
 
-double CouplingEngine::current(const Link& l) {
-  std::vector<double> v;
-  system_.slave(l.from).getReal({l.fromVr}, v);
-  return v.at(0);
+// Times one call into slave i (see CallTimer).
+class CouplingEngine::Timed {
+ public:
+  Timed(CouplingEngine& e, std::size_t i) : timer_(e.timers_[i]), seconds_(e.stats_.slaveSeconds[i]), on_(--timer_.countdown == 0) {
+    if (on_) w0_ = Clock::now();
+  }
+  ~Timed() {
+    if (!on_) return;
+    const double dt = std::chrono::duration<double>(Clock::now() - w0_).count();
+    seconds_ += dt * timer_.stride;
+    if (dt < 2e-6 && timer_.stride < 256) timer_.stride *= 2;
+    else if (dt > 2e-5) timer_.stride = 1;
+    timer_.countdown = timer_.stride;
+  }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+ private:
+  CallTimer& timer_;
+  double& seconds_;
+  bool on_;
+  Clock::time_point w0_;
+};
+
+void CouplingEngine::readSources(const std::vector<SourceBatch>& batches) {
+  for (const auto& b : batches) {
+    system_.slave(b.slave).getReal(b.vrs, got_);
+    for (std::size_t j = 0; j < b.links.size(); ++j) links_[b.links[j]].now = got_[j];
+  }
 }
 
 void CouplingEngine::start(Ticks t0) {
-  for (auto& l : links_) l.history.assign(1, Sample{t0, current(l)});
+  readSources(allSources_);
+  for (auto& l : links_) l.history.assign(1, Sample{t0, l.now});
 }
 
 void CouplingEngine::commit(Ticks tNew) {
+  readSources(allSources_);
   for (auto& l : links_) {
-    l.history.push_back(Sample{tNew, current(l)});
+    l.history.push_back(Sample{tNew, l.now});
     if (l.history.size() > 3) l.history.erase(l.history.begin());
   }
   if (isImplicit(settings_.scheme) && settings_.acceleration == Acceleration::iqnIls && settings_.reuse > 0) {
@@ -286,26 +326,24 @@ void CouplingEngine::commit(Ticks tNew) {
 
 void CouplingEngine::saveAll() {
   for (std::size_t i = 0; i < system_.size(); ++i) {
-    const auto w0 = Clock::now();
+    Timed timed(*this, i);
     try {
       saved_[i] = system_.slave(i).saveState();
     } catch (const Error& e) {
       throw Error("component '" + system_.slave(i).name() + "': saving the FMU state (fmi2GetFMUstate) failed: " + e.what());
     }
-    stats_.slaveSeconds[i] += std::chrono::duration<double>(Clock::now() - w0).count();
   }
   statesSaved_ = true;
 }
 
 void CouplingEngine::restoreAll() {
   for (std::size_t i = 0; i < system_.size(); ++i) {
-    const auto w0 = Clock::now();
+    Timed timed(*this, i);
     try {
       system_.slave(i).restoreState(*saved_[i]);
     } catch (const Error& e) {
       throw Error("component '" + system_.slave(i).name() + "': restoring the FMU state (fmi2SetFMUstate) failed: " + e.what());
     }
-    stats_.slaveSeconds[i] += std::chrono::duration<double>(Clock::now() - w0).count();
   }
 }
 
@@ -318,9 +356,11 @@ void CouplingEngine::rollback() {
 }
 
 StepOutcome CouplingEngine::timedStep(std::size_t i, Ticks t, Ticks h) {
-  const auto w0 = Clock::now();
-  const StepOutcome r = system_.tryDoStep(i, t, h);
-  stats_.slaveSeconds[i] += std::chrono::duration<double>(Clock::now() - w0).count();
+  StepOutcome r;
+  {
+    Timed timed(*this, i);
+    r = system_.tryDoStep(i, t, h);
+  }
   if (r == StepOutcome::discard) lastDiscarded_ = system_.slave(i).name();
   return r;
 }
@@ -331,14 +371,20 @@ void CouplingEngine::setInputs(std::size_t i, Ticks t, Ticks h, const std::vecto
     Slave& dst = system_.slave(i);
     const bool interp = settings_.inputDerivatives && dst.canInterpolateInputs();
     const double hs = toSeconds(h);
-    std::vector<unsigned> vrs, dvrs;
-    std::vector<double> vals, dvals;
-    vrs.reserve(into.size());
-    vals.reserve(into.size());
-    std::vector<double> tau, u;
+    auto& vrs = vrs_;
+    auto& dvrs = dvrs_;
+    auto& vals = vals_;
+    auto& dvals = dvals_;
+    auto& tau = tau_;
+    auto& u = u_;
+    vrs.clear();
+    dvrs.clear();
+    vals.clear();
+    dvals.clear();
+    readSources(sourcesInto_[i]);
     for (std::size_t k : into) {
       Link& l = links_[k];
-      const double now = current(l);
+      const double now = l.now;
       if (x) {
         // Implicit: end-of-step value from the iterate (iterated links) or from the source that
         // has already stepped (forward links); interpolating slaves get the ramp from u(t_n).
@@ -398,7 +444,10 @@ void CouplingEngine::setInputs(std::size_t i, Ticks t, Ticks h, const std::vecto
     }
     try {
       dst.setReal(vrs, vals);
-      if (!dvrs.empty()) dst.setRealInputDerivatives(dvrs, std::vector<int>(dvrs.size(), 1), dvals);
+      if (!dvrs.empty()) {
+        orders_.assign(dvrs.size(), 1);
+        dst.setRealInputDerivatives(dvrs, orders_, dvals);
+      }
     } catch (const Error& e) {
       throw Error("setting the inputs of component '" + dst.name() + "' at t = " + num(toSeconds(t)) + " s: " + e.what());
     }
@@ -433,9 +482,11 @@ StepOutcome CouplingEngine::explicitStep(Ticks t, Ticks h) {
   }
   if (settings_.scheme == Scheme::jacobi) system_.settle(static_cast<int>(system_.size()) + 1);
   errorEstimate_ = 0;
+  if (!settings_.adaptive) return StepOutcome::ok;  // only the adaptive step control reads it
+  readSources(allSources_);
   for (auto& l : links_) {
     if (l.fresh) continue;
-    const double now = current(l);
+    const double now = l.now;
     errorEstimate_ = std::max(errorEstimate_, std::fabs(now - l.predicted) / (settings_.absTol + settings_.adaptTol * std::fabs(now)));
   }
   return StepOutcome::ok;
@@ -446,9 +497,10 @@ StepOutcome CouplingEngine::implicitStep(Ticks t, Ticks h) {
   const std::size_t n = iterated_.size();
   std::vector<double> x(n), H(n), r(n);
   // Prediction: extrapolation of the past outputs to t + h.
+  readSources(allSources_);
   for (std::size_t q = 0; q < n; ++q) {
     Link& l = links_[iterated_[q]];
-    const double now = current(l);
+    const double now = l.now;
     std::vector<double> tau, u;
     for (std::size_t j = 0; j + 1 < l.history.size(); ++j) {
       tau.push_back(toSeconds(l.history[j].t - t));
@@ -474,8 +526,9 @@ StepOutcome CouplingEngine::implicitStep(Ticks t, Ticks h) {
         return StepOutcome::discard;
       }
     }
+    readSources(allSources_);
     for (std::size_t q = 0; q < n; ++q) {
-      H[q] = current(links_[iterated_[q]]);
+      H[q] = links_[iterated_[q]].now;
       r[q] = H[q] - x[q];
     }
     bool converged = true;

@@ -11,7 +11,7 @@ namespace {
 
 // The rows computed before an error are kept (the CSV is buffered); a failing write is added to
 // the run's error rather than hiding it.
-void flushAfterError(CsvWriter& csv, SimulationResult& r) {
+void flushAfterError(ResultWriter& csv, SimulationResult& r) {
   try {
     csv.flush();
   } catch (const Error& e) {
@@ -22,7 +22,7 @@ void flushAfterError(CsvWriter& csv, SimulationResult& r) {
 }  // namespace
 
 SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const std::vector<StartValue>& starts,
-                          const SimulationSettings& s, CsvWriter& csv) {
+                          const SimulationSettings& s, ResultWriter& csv) {
   SimulationResult r;
   const auto wall0 = std::chrono::steady_clock::now();
   auto finish = [&] {
@@ -62,7 +62,7 @@ SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const st
 namespace flexflight::master {
 
 SimulationResult simulate(System& system, CouplingEngine& engine, const std::vector<StartValue>& starts,
-                          const SimulationSettings& s, CsvWriter& csv, const std::function<void(const StepPoint&)>& afterStep,
+                          const SimulationSettings& s, ResultWriter& csv, const std::function<void(const StepPoint&)>& afterStep,
                           const ResumePoint* resume) {
   SimulationResult r;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -89,10 +89,12 @@ SimulationResult simulate(System& system, CouplingEngine& engine, const std::vec
       engine.start(s.start);
       csv.writeRow(system, s.start);
     }
+    // The next grid point and output instant after t, kept as counters (t_k = t_0 + k * grid,
+    // exact integers; one division here, none per step).
+    Ticks kGrid = (t - s.start) / grid + 1, kRow = (t - s.start) / rowEvery + 1;
+    Ticks nextRow = s.start + kRow * rowEvery;
     while (t < s.stop) {
-      // Next grid point after t (exact integer arithmetic: t_k = t_0 + k * grid).
-      const Ticks k = (t - s.start) / grid + 1;
-      const Ticks target = std::min<Ticks>(s.start + k * grid, s.stop);
+      const Ticks target = std::min<Ticks>(s.start + kGrid * grid, s.stop);
       const Ticks h = std::min<Ticks>(hNow, target - t);
       if (engine.step(t, h) == StepOutcome::discard) {
         if (h <= minStep) {
@@ -124,7 +126,10 @@ SimulationResult simulate(System& system, CouplingEngine& engine, const std::vec
       t += h;
       r.steps += 1;
       r.tEnd = t;
-      if ((t - s.start) % rowEvery == 0 || t == s.stop) csv.writeRow(system, t);
+      if (t == target) ++kGrid;
+      while (nextRow < t) nextRow = s.start + ++kRow * rowEvery;  // passed by a recovered discard
+      if (t == nextRow || t == s.stop) csv.writeRow(system, t);
+      if (t == nextRow) nextRow = s.start + ++kRow * rowEvery;
       if (afterStep) afterStep(StepPoint{t, hNow, r.steps, t == target, engine.lastIterations()});
     }
     csv.flush();

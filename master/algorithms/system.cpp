@@ -16,24 +16,6 @@ std::string timeStr(Ticks t) {
   return s.str();
 }
 
-template <class T, class Get>
-std::vector<T> gather(const std::vector<const Coupling*>& cs, const std::vector<Slave*>& slaves, Get get) {
-  std::vector<T> out(cs.size());
-  std::vector<T> one;
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    get(*slaves[cs[k]->from], std::vector<unsigned>{cs[k]->fromVr}, one);
-    out[k] = one.at(0);
-  }
-  return out;
-}
-
-template <class T>
-std::vector<unsigned> toVrs(const std::vector<const Coupling*>& cs) {
-  std::vector<unsigned> v;
-  for (auto* c : cs) v.push_back(c->toVr);
-  return v;
-}
-
 }  // namespace
 
 Ticks toTicks(double seconds, const std::string& what) {
@@ -52,53 +34,59 @@ System::System(std::vector<Slave*> slavesInOrder, std::vector<Coupling> coupling
     if (c.from >= slaves_.size() || c.to >= slaves_.size()) throw Error("coupling " + c.label + " refers to no slave");
     auto& in = inputs_[c.to];
     switch (c.type) {
-      case VarType::Real: in.real.push_back(&c); break;
-      case VarType::Integer: in.integer.push_back(&c); break;
-      case VarType::Boolean: in.boolean.push_back(&c); break;
-      case VarType::String: in.string.push_back(&c); break;
+      case VarType::Real: in.real.add(c); break;
+      case VarType::Integer: in.integer.add(c); break;
+      case VarType::Boolean: in.boolean.add(c); break;
+      case VarType::String: in.string.add(c); break;
     }
   }
 }
 
+template <class T>
+void System::Batch<T>::add(const Coupling& c) {
+  auto it = std::find_if(sources.begin(), sources.end(), [&](const Source& s) { return s.slave == c.from; });
+  if (it == sources.end()) it = sources.insert(sources.end(), Source{c.from, {}, {}});
+  it->vrs.push_back(c.fromVr);
+  it->pos.push_back(toVrs.size());
+  toVrs.push_back(c.toVr);
+  values.resize(toVrs.size());
+}
+
+template <class T, class Get, class Set>
+bool System::move(Batch<T>& b, const std::vector<Slave*>& slaves, Slave& dst, Get get, Set set) {
+  if (b.toVrs.empty()) return false;
+  for (const auto& src : b.sources) {
+    get(*slaves[src.slave], src.vrs, b.got);
+    for (std::size_t j = 0; j < src.pos.size(); ++j) b.values[src.pos[j]] = b.got[j];
+  }
+  const bool changed = b.values != b.last;
+  set(dst, b.toVrs, b.values);
+  b.last = b.values;
+  return changed;
+}
+
 bool System::transferInputsOf(std::size_t i) { return transfer(i, true); }
 
-void System::transferDiscreteInputsOf(std::size_t i) { transfer(i, false); }
+void System::transferDiscreteInputsOf(std::size_t i) {
+  const auto& in = inputs_[i];
+  if (in.integer.toVrs.empty() && in.boolean.toVrs.empty() && in.string.toVrs.empty()) return;  // every step: keep it cheap
+  transfer(i, false);
+}
 
 bool System::transfer(std::size_t i, bool reals) {
   auto& in = inputs_[i];
   Slave& dst = *slaves_[i];
   bool changed = in.first;
   try {
-    if (reals && !in.real.empty()) {
-      auto v = gather<double>(in.real, slaves_, [](Slave& s, const std::vector<unsigned>& r, std::vector<double>& o) { s.getReal(r, o); });
-      if (v != in.lastReal) changed = true;
-      dst.setReal(toVrs<double>(in.real), v);
-      in.lastReal = std::move(v);
-    }
-    if (!in.integer.empty()) {
-      auto v = gather<int>(in.integer, slaves_, [](Slave& s, const std::vector<unsigned>& r, std::vector<int>& o) { s.getInteger(r, o); });
-      if (v != in.lastInteger) changed = true;
-      dst.setInteger(toVrs<int>(in.integer), v);
-      in.lastInteger = std::move(v);
-    }
-    if (!in.boolean.empty()) {
-      std::vector<bool> v(in.boolean.size());
-      std::vector<bool> one;
-      for (std::size_t k = 0; k < in.boolean.size(); ++k) {
-        slaves_[in.boolean[k]->from]->getBoolean({in.boolean[k]->fromVr}, one);
-        v[k] = one.at(0);
-      }
-      if (v != in.lastBoolean) changed = true;
-      dst.setBoolean(toVrs<bool>(in.boolean), v);
-      in.lastBoolean = std::move(v);
-    }
-    if (!in.string.empty()) {
-      auto v = gather<std::string>(in.string, slaves_,
-                                   [](Slave& s, const std::vector<unsigned>& r, std::vector<std::string>& o) { s.getString(r, o); });
-      if (v != in.lastString) changed = true;
-      dst.setString(toVrs<std::string>(in.string), v);
-      in.lastString = std::move(v);
-    }
+    if (reals)
+      changed |= move(in.real, slaves_, dst, [](Slave& s, const auto& r, auto& o) { s.getReal(r, o); },
+                      [](Slave& s, const auto& r, const auto& v) { s.setReal(r, v); });
+    changed |= move(in.integer, slaves_, dst, [](Slave& s, const auto& r, auto& o) { s.getInteger(r, o); },
+                    [](Slave& s, const auto& r, const auto& v) { s.setInteger(r, v); });
+    changed |= move(in.boolean, slaves_, dst, [](Slave& s, const auto& r, auto& o) { s.getBoolean(r, o); },
+                    [](Slave& s, const auto& r, const auto& v) { s.setBoolean(r, v); });
+    changed |= move(in.string, slaves_, dst, [](Slave& s, const auto& r, auto& o) { s.getString(r, o); },
+                    [](Slave& s, const auto& r, const auto& v) { s.setString(r, v); });
   } catch (const Error& e) {
     throw Error("transferring the inputs of component '" + dst.name() + "': " + e.what());
   }

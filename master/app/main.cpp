@@ -1,6 +1,6 @@
 // flexflight: the bundled co-simulation master's command line.
 //   flexflight run SCENARIO.ssd [--out DIR] [--stop-time T] [--step H] [--algorithm A] [--fmu-dir DIR] [--no-plot]
-//                  [--quiet] [--checkpoint-steps N] [--checkpoint-seconds T] | run --resume DIR
+//                  [--format csv|npy] [--quiet] [--checkpoint-steps N] [--checkpoint-seconds T] | run --resume DIR
 //   flexflight info FMU
 //   flexflight check FMU
 // Exit codes: 0 success, 1 error in the scenario/FMU/run, 2 usage error.
@@ -50,6 +50,8 @@ constexpr const char* kRunUsage =
     "\n"
     "options:\n"
     "  --out DIR          output directory (default ./flexflight-out): results.csv, results.png\n"
+    "  --format F         csv (default) | npy: results.npy, a NumPy structured array (numpy.load),\n"
+    "                     no number formatting: for long runs of cheap FMUs\n"
     "  --stop-time T      stop time in s (default: the scenario's DefaultExperiment stopTime)\n"
     "  --step H           macro step size in s (default: the scenario's stepSize)\n"
     "  --algorithm A      gauss-seidel | jacobi | implicit | implicit-jacobi\n"
@@ -96,7 +98,7 @@ bool parseSeconds(const std::string& s, double& v) {
 
 int runCommand(const std::vector<std::string>& args) {
   flexflight::master::RunOptions opt;
-  bool haveScenario = false, quiet = false;
+  bool haveScenario = false, quiet = false, formatGiven = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (isHelp(a)) {
@@ -112,6 +114,12 @@ int runCommand(const std::vector<std::string>& args) {
     if (a == "--out") {
       if (!value(v)) return usageError("--out needs a directory", kRunUsage);
       opt.outDir = v;
+    } else if (a == "--format") {
+      if (!value(v)) return usageError("--format needs csv or npy", kRunUsage);
+      const auto f = flexflight::master::parseResultFormat(v);
+      if (!f) return usageError("--format " + v + ": unknown (use csv or npy)", kRunUsage);
+      opt.format = *f;
+      formatGiven = true;
     } else if (a == "--stop-time" || a == "--step") {
       double t = 0;
       if (!value(v)) return usageError(a + " needs a value in seconds", kRunUsage);
@@ -153,7 +161,7 @@ int runCommand(const std::vector<std::string>& args) {
       haveScenario = true;
     }
   }
-  if (opt.resume && (haveScenario || opt.step || opt.stopTime || opt.algorithm || opt.fmuDir || opt.checkpointSteps || opt.checkpointSeconds))
+  if (opt.resume && (haveScenario || formatGiven || opt.step || opt.stopTime || opt.algorithm || opt.fmuDir || opt.checkpointSteps || opt.checkpointSeconds))
     return usageError("run --resume DIR takes the scenario and its options from DIR/checkpoint.ffc (only --quiet and --no-plot may be added)", kRunUsage);
   if (!haveScenario && !opt.resume) return usageError("run: no scenario given", kRunUsage);
   opt.progress = !quiet && isatty(2);

@@ -123,7 +123,7 @@ std::string jsonNumber(double v) {
 
 // --- crash report -------------------------------------------------------------------------
 // An FMU that crashes (SIGSEGV, SIGFPE, abort...) inside fmi2DoStep takes the process with it;
-// the handler writes out the CSV's buffered rows (CsvWriter::flushAfterCrash: write(2) only) and
+// the handler writes out the CSV's buffered rows (ResultWriter::flushAfterCrash: write(2) only) and
 // says which component and when, and that the CSV holds the results so far. A signal handler can
 // only reach data through a global: this pointer is the one piece of global mutable state, set
 // for the duration of the time loop.
@@ -131,7 +131,7 @@ struct CrashInfo {
   System::CallWatch watch;
   std::vector<std::string> names;
   std::string csv;
-  CsvWriter* writer = nullptr;  // its buffered rows are written out by the handler
+  ResultWriter* writer = nullptr;  // its buffered rows are written out by the handler
 };
 std::atomic<const CrashInfo*> gCrashInfo{nullptr};
 
@@ -235,6 +235,7 @@ std::map<std::string, std::string> runRecord(const RunOptions& opt, const fs::pa
   if (opt.fmuDir) m["fmuDir"] = fs::absolute(*opt.fmuDir).string();
   if (opt.checkpointSteps) m["checkpointSteps"] = std::to_string(*opt.checkpointSteps);
   if (opt.checkpointSeconds) m["checkpointSeconds"] = d(*opt.checkpointSeconds);
+  m["format"] = extension(opt.format) + 1;
   m["version"] = FLEXFLIGHT_VERSION;
   return m;
 }
@@ -254,6 +255,11 @@ RunOptions fromRecord(const std::map<std::string, std::string>& m, const RunOpti
   if (auto v = get("fmuDir")) o.fmuDir = *v;
   if (auto v = get("checkpointSteps")) o.checkpointSteps = std::strtoull(v->c_str(), nullptr, 10);
   if (auto v = get("checkpointSeconds")) o.checkpointSeconds = std::strtod(v->c_str(), nullptr);
+  if (auto v = get("format")) {
+    const auto f = parseResultFormat(*v);
+    if (!f) throw Error("checkpoint: unknown result format '" + *v + "'");
+    o.format = *f;
+  }
   return o;
 }
 
@@ -351,10 +357,11 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     std::error_code ec;
     fs::create_directories(opt.outDir, ec);
     if (ec) throw Error(opt.outDir.string() + ": cannot create the output directory: " + ec.message());
-    const fs::path csvPath = opt.outDir / "results.csv";
-    std::unique_ptr<CsvWriter> csvp = checkpoint ? std::make_unique<CsvWriter>(csvPath, columns, checkpoint->csvBytes, checkpoint->csvRows)
-                                                 : std::make_unique<CsvWriter>(csvPath, columns);
-    CsvWriter& csv = *csvp;
+    const fs::path csvPath = opt.outDir / (std::string("results") + extension(opt.format));
+    std::unique_ptr<ResultWriter> csvp =
+        checkpoint ? std::make_unique<ResultWriter>(csvPath, columns, opt.format, checkpoint->csvBytes, checkpoint->csvRows)
+                   : std::make_unique<ResultWriter>(csvPath, columns, opt.format);
+    ResultWriter& csv = *csvp;
     if (!checkpoint) fs::remove(checkpointPath, ec);  // a fresh run must not be resumed from an older one
 
     out << "flexflight run: " << sc.file.string() << " (" << sc.components.size() << " components, "
@@ -437,7 +444,9 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     SimulationResult r;
     {
       CrashGuard guard(&crash);
-      r = simulate(system, engine, starts, ss, csv, afterStep, checkpoint ? &rp : nullptr);
+      // No per-step callback when it has nothing to do (a std::function call per cheap step).
+      r = simulate(system, engine, starts, ss, csv, opt.progress || checkpoints ? std::function<void(const StepPoint&)>(afterStep) : nullptr,
+                   checkpoint ? &rp : nullptr);
     }
     system.setCallWatch(nullptr);
     if (progressShown) err << "\n";

@@ -339,9 +339,9 @@ DampingEvaluator scenarioEvaluator(const FlutterConfig& c, const fs::path& outDi
       if (runScenario(ro, log, log) != 0) throw Error("the run failed; see " + (p.dir / "log.txt").string());
       const fs::path csv = p.dir / "results.csv";
       const ResultTable t = readResultTable(csv);
-      const std::size_t it = t.column("time", csv);
+      const std::size_t it = t.column("time");
       std::vector<std::size_t> cols;
-      for (const auto& s : c.signals) cols.push_back(t.column(s, csv));
+      for (const auto& s : c.signals) cols.push_back(t.column(s));
       // Uniform samples: a shortened last step (stop time not a multiple of the step) is dropped.
       std::size_t n = t.rows.size();
       if (n < 3) throw Error(csv.string() + ": too few rows (" + std::to_string(n) + ")");

@@ -309,8 +309,9 @@ void FmuSlave::prepareCall() {
   lastAny_.clear();
 }
 
-void FmuSlave::check(int status, const std::function<std::string()>& call) {
-  if (status == fmi2OK) return;
+static_assert(fmi2OK == 0, "FmuSlave::check tests status != 0");
+
+void FmuSlave::report(int status, const std::function<std::string()>& call) {
   if (status == fmi2Warning) {
     log(fmi2Warning, "flexflight",
         (call() + " returned fmi2Warning" + (lastAny_.empty() ? "" : ": " + lastAny_)).c_str());

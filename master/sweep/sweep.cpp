@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "flexflight/master/error.hpp"
+#include "flexflight/master/results.hpp"
 #include "flexflight/master/sweep.hpp"
 
 extern char** environ;
@@ -76,35 +77,6 @@ SweepParameter parseSweepParameter(const std::string& text) {
   for (const auto& v : p.values)
     if (v.empty()) throw Error("--param " + text + ": empty value in the list");
   return p;
-}
-
-std::size_t ResultTable::column(const std::string& name, const fs::path& file) const {
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return i;
-  std::string all;
-  for (const auto& h : header) all += (all.empty() ? "" : ", ") + h;
-  throw Error(file.string() + ": no column '" + name + "' (columns: " + all + ")");
-}
-
-ResultTable readResultTable(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file.string() + ": cannot open");
-  ResultTable t;
-  std::string line;
-  if (!std::getline(in, line)) throw Error(file.string() + ": empty file (no header)");
-  t.header = split(line, ',');
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<double> row;
-    for (const auto& cell : split(line, ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      row.push_back(!cell.empty() && *end == '\0' ? v : std::numeric_limits<double>::quiet_NaN());
-    }
-    row.resize(t.header.size(), std::numeric_limits<double>::quiet_NaN());
-    t.rows.push_back(std::move(row));
-  }
-  return t;
 }
 
 int runSweep(const SweepOptions& opt, std::ostream& out, std::ostream& err) {
@@ -209,7 +181,7 @@ int runSweep(const SweepOptions& opt, std::ostream& out, std::ostream& err) {
       t << "," << cases[k].exitStatus;
       for (const auto& c : columns) {
         t << ",";
-        if (results[k] && !results[k]->rows.empty()) t << number(results[k]->rows.back()[results[k]->column(c, cases[k].dir / "results.csv")]);
+        if (results[k] && !results[k]->rows.empty()) t << number(results[k]->rows.back()[results[k]->column(c)]);
       }
       t << "\n";
       if (cases[k].exitStatus != 0) ++failed;

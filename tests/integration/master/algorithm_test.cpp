@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "flexflight/master/algorithm.hpp"
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/run.hpp"
 
@@ -113,7 +113,7 @@ TEST(Algorithms, JacobiUsesOutputsFromTn) {
 TEST(Algorithms, TicksGiveExactInstantsAndOutputInterval) {
   Pair p;
   const fs::path dir = tempDir();
-  CsvWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}, {1, 1, VarType::Real, "b.y"}});
+  ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}, {1, 1, VarType::Real, "b.y"}});
   SimulationSettings s;
   s.start = 0;
   s.stop = toTicks(10.0, "stop");
@@ -127,7 +127,7 @@ TEST(Algorithms, TicksGiveExactInstantsAndOutputInterval) {
   ASSERT_EQ(p.a.times.size(), 100u);
   for (std::size_t n = 0; n < 100; ++n) EXPECT_EQ(p.a.times[n], static_cast<double>(n) / 10.0) << n;  // nearest double to n/10
   EXPECT_TRUE(p.a.terminated && p.b.terminated);
-  const auto t = readCsv(dir / "r.csv");
+  const auto t = readResultTable(dir / "r.csv");
   ASSERT_EQ(t.rows.size(), 21u);  // t = 0, 0.5, ..., 10
   EXPECT_EQ(t.rows[3][0], 1.5);
   EXPECT_EQ(t.rows[20][0], 10.0);
@@ -138,7 +138,7 @@ TEST(Algorithms, TicksGiveExactInstantsAndOutputInterval) {
 TEST(Algorithms, LastStepIsShortenedToTheStopTime) {
   Pair p;
   const fs::path dir = tempDir();
-  CsvWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}});
+  ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}});
   SimulationSettings s;
   s.stop = toTicks(0.25, "stop");
   s.step = toTicks(0.1, "h");
@@ -148,7 +148,7 @@ TEST(Algorithms, LastStepIsShortenedToTheStopTime) {
   EXPECT_EQ(r.steps, 3u);
   ASSERT_EQ(p.a.steps.size(), 3u);
   EXPECT_NEAR(p.a.steps[2], 0.05, 1e-15);
-  EXPECT_EQ(readCsv(dir / "r.csv").rows.back()[0], 0.25);
+  EXPECT_EQ(readResultTable(dir / "r.csv").rows.back()[0], 0.25);
   fs::remove_all(dir);
 }
 
@@ -156,7 +156,7 @@ TEST(Algorithms, ErrorStopsTheRunKeepsRowsAndNamesTheComponent) {
   Pair p;
   p.b.failAt = 0.3;
   const fs::path dir = tempDir();
-  CsvWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}});
+  ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}});
   SimulationSettings s;
   s.stop = toTicks(1.0, "stop");
   s.step = toTicks(0.1, "h");
@@ -166,7 +166,7 @@ TEST(Algorithms, ErrorStopsTheRunKeepsRowsAndNamesTheComponent) {
   EXPECT_EQ(r.steps, 3u);
   // The slave's message does not name the call, so the master adds it.
   EXPECT_EQ(r.error.rfind("component 'b' at t = 0.3 s: fmi2DoStep(h = 0.1 s) failed: boom at 0.3", 0), 0u) << r.error;
-  EXPECT_EQ(readCsv(dir / "r.csv").rows.size(), 4u);  // t = 0, 0.1, 0.2, 0.3
+  EXPECT_EQ(readResultTable(dir / "r.csv").rows.size(), 4u);  // t = 0, 0.1, 0.2, 0.3
   EXPECT_FALSE(p.a.terminated);
   fs::remove_all(dir);
 }

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "flexflight/flight/flight_core.hpp"
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 #include "flexflight/master/fmu_slave.hpp"
 #include "flexflight/master/run.hpp"
 #include "flexflight/master/scenario.hpp"
@@ -33,7 +33,7 @@ TEST(MasterFlight, DefaultScenarioEqualsDirectCoreRun) {
   opt.plot = false;
   std::ostringstream log, err;
   ASSERT_EQ(runScenario(opt, log, err), 0) << err.str();
-  const CsvTable csv = readCsv(out / "results.csv");
+  const ResultTable csv = readResultTable(out / "results.csv");
   fs::remove_all(out);
   ASSERT_FALSE(csv.rows.empty());
 

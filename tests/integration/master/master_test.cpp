@@ -15,7 +15,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 #include "flexflight/master/run.hpp"
 
 namespace fs = std::filesystem;
@@ -66,7 +66,7 @@ double oscillatorError(const std::string& algorithm, double h, double* tEnd = nu
   std::ostringstream log, err;
   const int rc = runScenario(opt, log, err);
   EXPECT_EQ(rc, 0) << err.str();
-  const CsvTable t = readCsv(out / "results.csv");
+  const ResultTable t = readResultTable(out / "results.csv");
   fs::remove_all(out);
   if (t.rows.empty()) return NAN;
   EXPECT_EQ(t.rows.size(), static_cast<std::size_t>(std::lround(2.0 / h)) + 1);
@@ -118,7 +118,7 @@ TEST(MasterOscillator, ScenarioDefaultsAndOutputColumns) {
   opt.plot = false;
   std::ostringstream log, err;
   ASSERT_EQ(runScenario(opt, log, err), 0) << err.str();
-  const CsvTable t = readCsv(out / "results.csv");
+  const ResultTable t = readResultTable(out / "results.csv");
   const std::vector<std::string> header{"time", "mass1.x", "mass1.v", "mass2.x", "mass2.v", "spring.F1"};
   EXPECT_EQ(t.header, header);
   ASSERT_EQ(t.rows.size(), 51u);  // stepSize 0.01 from the annotation, --stop-time 0.5
@@ -143,7 +143,7 @@ TEST(MasterFaulty, ErrorMidRunGivesMessagePartialCsvAndNonZeroExit) {
   EXPECT_NE(o.output.find("fmi2DoStep"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("t_fail"), std::string::npos) << o.output;
   // Rows up to the failure: t = 0, 0.1, ..., 0.5; the oscillator's x = cos t there.
-  const CsvTable t = readCsv(out / "results.csv");
+  const ResultTable t = readResultTable(out / "results.csv");
   ASSERT_EQ(t.rows.size(), 6u);
   EXPECT_EQ(t.rows.back()[0], 0.5);
   EXPECT_NEAR(t.rows.back()[t.column("oscillator.x")], std::cos(0.5), 1e-9);
@@ -158,7 +158,7 @@ TEST(MasterFaulty, DiscardIsReportedAsSuch) {
   EXPECT_EQ(o.exitCode, 1) << o.output;
   EXPECT_NE(o.output.find("component 'broken' at t = 0.5 s"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("fmi2Discard"), std::string::npos) << o.output;
-  EXPECT_EQ(readCsv(out / "results.csv").rows.size(), 6u);
+  EXPECT_EQ(readResultTable(out / "results.csv").rows.size(), 6u);
   fs::remove_all(out);
 }
 

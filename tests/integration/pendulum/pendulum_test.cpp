@@ -20,7 +20,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 #include "flexflight/master/run.hpp"
 #include "flexflight/master/scenario.hpp"
 #include "flexflight/structure/modal_integrals.hpp"
@@ -66,7 +66,7 @@ int nodeIndex(const st::ModalModel& m, int id) {
 
 // One co-simulation through the master library (flexflight run), its CSV and summary.
 struct MasterRun {
-  CsvTable csv;
+  ResultTable csv;
   double iterationsPerStep = 0, maxIterations = 0, wallSeconds = 0;
 };
 
@@ -82,7 +82,7 @@ MasterRun runThroughMaster() {
   std::ostringstream log, err;
   if (runScenario(opt, log, err) != 0) throw std::runtime_error("flexflight run failed: " + err.str());
   MasterRun r;
-  r.csv = readCsv(out / "results.csv");
+  r.csv = readResultTable(out / "results.csv");
   r.iterationsPerStep = jsonNumber(out / "summary.json", "convergence", "iterationsPerStep");
   r.maxIterations = jsonNumber(out / "summary.json", "convergence", "maxIterations");
   r.wallSeconds = jsonNumber(out / "summary.json", "result", "wallSeconds");
@@ -141,7 +141,7 @@ OracleHistory runOracle(const st::ModalModel& model, const st::ModalIntegrals& I
 
 TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
   const MasterRun run = runThroughMaster();
-  const CsvTable& csv = run.csv;
+  const ResultTable& csv = run.csv;
   ASSERT_EQ(csv.rows.size(), 1501u);
 
   const st::ModalModel model = st::readModalModel(FLEXFLIGHT_PENDULUM_MODAL).truncated(kModes);

@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "flexflight/master/checkpoint.hpp"
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 #include "rigid_scenario.hpp"
 
 extern char** environ;
@@ -103,7 +103,7 @@ TEST(Checkpoint, KilledAndResumedRunGivesTheSameCsvBitwise) {
   const std::string a = slurp(dir / "ref" / "results.csv"), b = slurp(out / "results.csv");
   EXPECT_EQ(a.size(), b.size());
   EXPECT_TRUE(a == b) << "resumed CSV differs from the uninterrupted run";
-  EXPECT_EQ(readCsv(out / "results.csv").rows.size(), 6001u);
+  EXPECT_EQ(readResultTable(out / "results.csv").rows.size(), 6001u);
   std::printf("killed at a checkpoint at t = %.3f s (CSV %zu bytes, %llu at the checkpoint); resumed CSV identical: %s\n",
               toSeconds(c.t), static_cast<std::size_t>(killedSize), static_cast<unsigned long long>(c.csvBytes), a == b ? "yes" : "no");
   fs::remove_all(dir);
@@ -168,7 +168,7 @@ TEST(Crash, FmuCrashingInDoStepIsNamedAndTheRowsAreKept) {
               std::string::npos)
         << log;
     EXPECT_NE(log.find("the results computed before the crash are in " + (dir / "out" / "results.csv").string()), std::string::npos) << log;
-    const CsvTable t = readCsv(dir / "out" / "results.csv");
+    const ResultTable t = readResultTable(dir / "out" / "results.csv");
     ASSERT_EQ(t.rows.size(), 6u);  // t = 0 .. 0.5
     EXPECT_NEAR(t.rows.back()[0], 0.5, 1e-15);
     EXPECT_NEAR(t.rows.back()[t.column("oscillator.x")], std::cos(0.5), 1e-6);

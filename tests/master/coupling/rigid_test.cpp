@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 #include "flexflight/master/run.hpp"
 #include "rigid_scenario.hpp"
 
@@ -26,7 +26,7 @@ const fs::path kFmus = FLEXFLIGHT_TEST_FMU_DIR;
 
 struct RunOut {
   int rc = -1;
-  CsvTable table;
+  ResultTable table;
   std::string out, err;
   fs::path dir;
 };
@@ -42,7 +42,7 @@ RunOut run(const Rigid& p, std::map<std::string, std::string> master, double sto
   r.rc = runScenario(opt, out, err);
   r.out = out.str();
   r.err = err.str();
-  if (fs::exists(opt.outDir / "results.csv")) r.table = readCsv(opt.outDir / "results.csv");
+  if (fs::exists(opt.outDir / "results.csv")) r.table = readResultTable(opt.outDir / "results.csv");
   if (!keep) fs::remove_all(r.dir);
   return r;
 }
@@ -258,7 +258,7 @@ TEST(StepControl, DiscardIsRetriedWithHalfTheStep) {
   opt.plot = false;
   std::ostringstream out, err;
   ASSERT_EQ(runScenario(opt, out, err), 0) << err.str();
-  const CsvTable t = readCsv(opt.outDir / "results.csv");
+  const ResultTable t = readResultTable(opt.outDir / "results.csv");
   ASSERT_EQ(t.rows.size(), 11u);  // rows stay on the 0.1 s grid
   for (std::size_t n = 0; n < t.rows.size(); ++n) {
     EXPECT_NEAR(t.rows[n][0], 0.1 * static_cast<double>(n), 1e-15);

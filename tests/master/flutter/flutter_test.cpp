@@ -13,6 +13,7 @@
 
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/flutter.hpp"
+#include "flexflight/master/results.hpp"
 
 namespace fs = std::filesystem;
 using namespace flexflight::master;
@@ -239,7 +240,7 @@ TEST(FlutterCommand, WritesTableResultAndPlot) {
   ASSERT_EQ(run(cmd), 0) << std::ifstream(d / "out.txt").rdbuf();
   const ResultTable t = readResultTable(d / "flutter.csv");
   EXPECT_GE(t.rows.size(), 7u);
-  const std::size_t zeta = t.column("zeta", d / "flutter.csv");
+  const std::size_t zeta = t.column("zeta");
   EXPECT_GT(t.rows.front()[zeta], 0.0);  // V = 10: damped
   std::ifstream in(d / "flutter_result.txt");
   std::string all((std::istreambuf_iterator<char>(in)), {});

@@ -53,8 +53,8 @@ TEST(Sweep, TwoByTwoGridInParallelGivesAnalyticFinalValues) {
   const ResultTable t = readResultTable(d / "sweep.csv");
   ASSERT_EQ(t.rows.size(), 4u);
   const fs::path f = d / "sweep.csv";
-  const std::size_t cm = t.column("mass.m", f), cx0 = t.column("mass.x0", f), cs = t.column("exit_status", f),
-                    ct = t.column("time", f), cx = t.column("mass.x", f), cv = t.column("mass.v", f);
+  const std::size_t cm = t.column("mass.m"), cx0 = t.column("mass.x0"), cs = t.column("exit_status"),
+                    ct = t.column("time"), cx = t.column("mass.x"), cv = t.column("mass.v");
   const double grid[4][2] = {{1, 0.5}, {1, 1}, {2, 0.5}, {2, 1}};  // first parameter slowest
   for (std::size_t r = 0; r < 4; ++r) {
     EXPECT_EQ(t.rows[r][cm], grid[r][0]);
@@ -150,7 +150,7 @@ TEST(ScenarioVariant, AbsoluteReferencesAndOverrideWins) {
   const ResultTable t = readResultTable(d / "out" / "results.csv");
   double x = 0, v = 0;
   analytic(1, 0.75, 1.5, x, v);
-  EXPECT_NEAR(t.rows.back()[t.column("mass.x", d / "out" / "results.csv")], x, 1e-9);
+  EXPECT_NEAR(t.rows.back()[t.column("mass.x")], x, 1e-9);
   EXPECT_DOUBLE_EQ(t.rows.front()[1], 0.75);
 }
 

@@ -78,12 +78,25 @@ class System {
   void setCallWatch(CallWatch* w) { watch_ = w; }
 
  private:
-  struct Inputs {  // couplings into one slave, batched by type
-    std::vector<const Coupling*> real, integer, boolean, string;
-    std::vector<double> lastReal;
-    std::vector<int> lastInteger;
-    std::vector<bool> lastBoolean;
-    std::vector<std::string> lastString;
+  // The couplings of one type into one slave: values gathered with one get call per source
+  // slave and set with one call (no allocation per transfer).
+  template <class T>
+  struct Batch {
+    struct Source {
+      std::size_t slave;
+      std::vector<unsigned> vrs;
+      std::vector<std::size_t> pos;  // positions in toVrs/values
+    };
+    std::vector<unsigned> toVrs;
+    std::vector<Source> sources;
+    std::vector<T> values, last, got;
+    void add(const Coupling& c);
+  };
+  struct Inputs {
+    Batch<double> real;
+    Batch<int> integer;
+    Batch<bool> boolean;
+    Batch<std::string> string;
     bool first = true;
   };
   std::vector<Slave*> slaves_;
@@ -91,6 +104,9 @@ class System {
   std::vector<Inputs> inputs_;
   CallWatch* watch_ = nullptr;
   bool transfer(std::size_t i, bool reals);
+  // Gathers a batch's values from its sources and sets them into dst; true if any changed.
+  template <class T, class Get, class Set>
+  static bool move(Batch<T>& b, const std::vector<Slave*>& slaves, Slave& dst, Get get, Set set);
 };
 
 class CouplingAlgorithm {

@@ -163,8 +163,9 @@ class CouplingEngine {
   // slave is back at t (states restored). Throws Error if a slave fails, a discarded step cannot
   // be undone (a slave cannot restore its state), or the implicit iteration does not converge.
   StepOutcome step(Ticks t, Ticks h);
-  // After an explicit step: max over the connections not known at t + h before the step of
-  // |output - extrapolation| / (absTol + adaptTol |output|) (<= 1: within tolerance).
+  // After an explicit step with the adaptive step control on (else 0): max over the connections
+  // not known at t + h before the step of |output - extrapolation| / (absTol + adaptTol |output|)
+  // (<= 1: within tolerance).
   double errorEstimate() const { return errorEstimate_; }
   // True if the states of the last step's start were saved (rollback possible).
   bool canRollback() const { return statesSaved_; }
@@ -197,14 +198,30 @@ class CouplingEngine {
     double predicted = 0;         // explicit: extrapolated value at t + h (error estimate)
     bool fresh = false;           // explicit: the source value at t + h was known when it was set
     std::size_t pos = 0;          // implicit: position in the fixed-point vector (iterated links)
+    double now = 0;               // the source's output when last read (readSources)
   };
+  // Link sources read with one fmi2GetReal per source slave instead of one per link.
+  struct SourceBatch {
+    std::size_t slave;
+    std::vector<unsigned> vrs;
+    std::vector<std::size_t> links;
+  };
+  // Wall time per slave without two clock reads per call (a read costs ~20 ns here, as much as a
+  // cheap FMU's whole doStep): one call in `stride` is timed and counted `stride` times; the
+  // stride doubles (up to 256) while timed calls take < 2 us and drops to 1 above 20 us, so
+  // expensive calls are all timed and cheap ones cost < 1 % in clock reads.
+  struct CallTimer {
+    std::uint32_t stride = 1, countdown = 1;
+  };
+  class Timed;
   struct Group {
     std::string name;  // "from->to"
     double absTol, relTol;
     std::vector<std::size_t> members;  // positions in the fixed-point vector
   };
 
-  double current(const Link& l);
+  // l.now = the current output of the source, for the links of the batches.
+  void readSources(const std::vector<SourceBatch>& batches);
   // Value to hold (or start value and derivative) for the input of link l over [t, t + h]
   // from the extrapolation polynomial through its samples (end value known if `end`).
   void setInputs(std::size_t slave, Ticks t, Ticks h, const std::vector<double>* x);
@@ -222,6 +239,13 @@ class CouplingEngine {
   CouplingSettings settings_;
   std::vector<Link> links_;
   std::vector<std::vector<std::size_t>> linksInto_;  // per slave
+  std::vector<std::vector<SourceBatch>> sourcesInto_;  // per slave: the sources of linksInto_
+  std::vector<SourceBatch> allSources_;               // the sources of every link
+  std::vector<CallTimer> timers_;                     // per slave
+  // scratch of setInputs and readSources (no allocation per step)
+  std::vector<unsigned> vrs_, dvrs_;
+  std::vector<double> vals_, dvals_, tau_, u_, got_;
+  std::vector<int> orders_;
   std::vector<std::size_t> iterated_;                // link index per fixed-point component
   std::vector<Group> groups_;
   std::vector<std::unique_ptr<SlaveState>> saved_;

@@ -134,7 +134,13 @@ class FmuSlave final : public Slave {
   enum class Phase { instantiated, initializing, initialized, terminated, failed, fatal };
 
   void prepareCall();
-  void check(int status, const std::function<std::string()>& call);
+  // Nothing for fmi2OK (the hot path builds no std::function); else report(): a warning is
+  // logged, anything worse throws Error naming the call.
+  template <class Call>
+  void check(int status, const Call& call) {
+    if (status != 0) report(status, call);
+  }
+  void report(int status, const std::function<std::string()>& call);
   std::string names(VarType type, const std::vector<unsigned>& vrs) const;
   void freeState(detail::FmuState& s);
   std::string expandReferences(const std::string& msg) const;

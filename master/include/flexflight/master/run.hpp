@@ -12,7 +12,7 @@
 
 #include "flexflight/master/algorithm.hpp"
 #include "flexflight/master/coupling.hpp"
-#include "flexflight/master/csv_writer.hpp"
+#include "flexflight/master/results.hpp"
 
 namespace flexflight::master {
 
@@ -36,7 +36,7 @@ struct SimulationResult {
 // and at the end. An Error stops the run: the result carries it; the rows written so far
 // stay in the CSV. Slaves are terminated only after a successful run.
 SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const std::vector<StartValue>& starts,
-                          const SimulationSettings& settings, CsvWriter& csv);
+                          const SimulationSettings& settings, ResultWriter& csv);
 
 // Where a resumed run continues (from a Checkpoint). `restore` is called after
 // System::initialize: it loads the FMU states and the engine's state.
@@ -62,7 +62,7 @@ struct StepPoint {
 // the output instants and at the stop time. Errors end the run with the result carrying them;
 // the rows written so far stay in the CSV.
 SimulationResult simulate(System& system, CouplingEngine& engine, const std::vector<StartValue>& starts,
-                          const SimulationSettings& settings, CsvWriter& csv,
+                          const SimulationSettings& settings, ResultWriter& csv,
                           const std::function<void(const StepPoint&)>& afterStep = {}, const ResumePoint* resume = nullptr);
 
 // Options of `flexflight run` (command-line values override the scenario's).
@@ -78,10 +78,11 @@ struct RunOptions {
   std::optional<std::uint64_t> checkpointSteps; // checkpoint every N steps (overrides the scenario)
   std::optional<double> checkpointSeconds;      // checkpoint every T s of wall time
   bool resume = false;                          // continue the run in outDir from its checkpoint
+  ResultFormat format = ResultFormat::csv;      // outDir/results.csv or results.npy
 };
 
 // The `run` command: returns the process exit code (0 success, 1 scenario or runtime error).
-// Writes outDir/results.csv, summary.json (and results.png, checkpoint.ffc); the summary goes
+// Writes outDir/results.csv (or .npy), summary.json (and results.png, checkpoint.ffc); the summary goes
 // to out, errors and the progress line to err. With options.resume only outDir (and progress,
 // plot) are used: everything else comes from outDir/checkpoint.ffc.
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err);

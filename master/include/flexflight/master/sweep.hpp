@@ -57,14 +57,4 @@ struct SweepOptions {
 // Returns 0 if every run succeeded, 1 otherwise (or on a setup error, reported on err).
 int runSweep(const SweepOptions& options, std::ostream& out, std::ostream& err);
 
-// A results.csv (or any numeric CSV with a header) read back: the sweep table, the flutter fit.
-struct ResultTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  // Column index by header; throws Error naming the file and listing the columns if absent.
-  std::size_t column(const std::string& name, const std::filesystem::path& file) const;
-};
-// Reads a numeric CSV with a header line (non-numeric cells become NaN). Throws Error if unreadable.
-ResultTable readResultTable(const std::filesystem::path& file);
-
 }  // namespace flexflight::master
