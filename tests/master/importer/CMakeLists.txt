@@ -2,7 +2,7 @@
 # and loading real FMUs (test FMUs of tests/fmus, the flight FMU when it is built).
 add_executable(importer_tests
   model_description_test.cpp validate_test.cpp archive_test.cpp fmu_slave_test.cpp)
-target_link_libraries(importer_tests PRIVATE flexflight_importer PkgConfig::LIBZIP GTest::gtest_main)
+target_link_libraries(importer_tests PRIVATE flexflight_importer PkgConfig::MINIZIP GTest::gtest_main)
 target_compile_definitions(importer_tests PRIVATE
   IMPORTER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FLIGHT_XML="${PROJECT_SOURCE_DIR}/modelDescriptions/flight.xml")

@@ -2,7 +2,7 @@
 // that would escape it, and name the file in every error.
 #include <gtest/gtest.h>
 #include <unistd.h>
-#include <zip.h>
+#include <minizip/zip.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -39,20 +39,17 @@ class ArchiveTest : public ::testing::Test {
   // Writes a zip with the given (name, content) entries; names ending in '/' are directories.
   std::string makeZip(const std::string& file, const std::vector<std::pair<std::string, std::string>>& entries) {
     const std::string path = (dir_ / file).string();
-    int err = 0;
-    zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
+    zipFile z = zipOpen64(path.c_str(), APPEND_STATUS_CREATE);
     EXPECT_NE(z, nullptr);
     for (const auto& [name, content] : entries) {
-      if (!name.empty() && name.back() == '/') {
-        EXPECT_GE(zip_dir_add(z, name.c_str(), ZIP_FL_ENC_UTF_8), 0);
-        continue;
+      // A directory is an empty entry whose name ends in '/'.
+      EXPECT_EQ(zipOpenNewFileInZip64(z, name.c_str(), nullptr, nullptr, 0, nullptr, 0, nullptr, Z_DEFLATED, Z_DEFAULT_COMPRESSION, 0), ZIP_OK) << name;
+      if (!content.empty()) {
+        EXPECT_EQ(zipWriteInFileInZip(z, content.data(), static_cast<unsigned>(content.size())), ZIP_OK) << name;
       }
-      char* buf = static_cast<char*>(std::malloc(content.size() + 1));
-      std::copy(content.begin(), content.end(), buf);
-      zip_source_t* src = zip_source_buffer(z, buf, content.size(), 1);  // libzip frees buf
-      EXPECT_GE(zip_file_add(z, name.c_str(), src, ZIP_FL_ENC_UTF_8 | ZIP_FL_OVERWRITE), 0) << name;
+      EXPECT_EQ(zipCloseFileInZip(z), ZIP_OK) << name;
     }
-    EXPECT_EQ(zip_close(z), 0);
+    EXPECT_EQ(zipClose(z, nullptr), ZIP_OK);
     return path;
   }
   std::size_t tmpEntries() const {
