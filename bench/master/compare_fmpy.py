@@ -9,7 +9,11 @@ PYTHONPATH=/work/tools/FMPy/src), the script says so and exits 0. It never insta
 The FMU is expected to be tests/fmus' `mass` (parameters k0, x0 exist: an undamped oscillator
 x = cos t, so that the outputs are not trivially zero).
 
-usage: compare_fmpy.py FLEXFLIGHT_BINARY MASS_FMU [--step 1e-3] [--stop 100] [--repeat 3] [--n-sub 1] [--keep DIR]
+--format npy makes flexflight write results.npy (raw float64 rows, what FMPy's in-memory result
+holds) instead of results.csv (every value formatted as text).
+
+usage: compare_fmpy.py FLEXFLIGHT_BINARY MASS_FMU [--step 1e-3] [--stop 100] [--repeat 3] [--n-sub 1]
+                       [--format csv|npy] [--keep DIR]
 """
 import argparse, csv, os, subprocess, sys, tempfile, textwrap, time
 
@@ -22,6 +26,7 @@ def main():
     ap.add_argument("--stop", type=float, default=100.0)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--n-sub", type=int, default=1, help="RK4 sub-steps per doStep (1: a cheap FMU)")
+    ap.add_argument("--format", choices=("csv", "npy"), default="csv", help="flexflight's result file format")
     ap.add_argument("--keep", help="write the scenario here and keep flexflight's output (for profiling)")
     a = ap.parse_args()
     try:
@@ -64,12 +69,17 @@ def main():
         t_ff = []
         for _ in range(a.repeat):
             t0 = time.perf_counter()
-            subprocess.run([a.flexflight, "run", ssd, "--out", out, "--no-plot", "--quiet"], check=True,
+            subprocess.run([a.flexflight, "run", ssd, "--out", out, "--no-plot", "--quiet", "--format", a.format], check=True,
                            stdout=subprocess.DEVNULL)
             t_ff.append(time.perf_counter() - t0)
-        with open(os.path.join(out, "results.csv")) as f:
-            rows = list(csv.reader(f))
-        ff_rows, ff_last = len(rows) - 1, [float(c) for c in rows[-1]]
+        if a.format == "npy":
+            import numpy as np  # FMPy needs numpy anyway
+            res = np.load(os.path.join(out, "results.npy"))
+            ff_rows, ff_last = len(res), [float(res[-1][c]) for c in ("time", "x", "v")]
+        else:
+            with open(os.path.join(out, "results.csv")) as f:
+                rows = list(csv.reader(f))
+            ff_rows, ff_last = len(rows) - 1, [float(c) for c in rows[-1]]
         t_py, counted = [], [0]
 
         def finished(_t, _rec):
@@ -85,13 +95,13 @@ def main():
                 t_py.append(time.perf_counter() - t0)
         py_rows, py_last = len(r), [float(r[-1][c]) for c in ("time", "x", "v")]
     print(f"{name}: {n} steps of {a.step} s, k0 = 1, x0 = 1 (x = cos t), n_sub = {a.n_sub}")
-    print(f"  doSteps: flexflight {ff_rows - 1} (CSV rows {ff_rows}), FMPy {counted[0]} (rows {py_rows})")
+    print(f"  doSteps: flexflight {ff_rows - 1} (rows {ff_rows}), FMPy {counted[0]} (rows {py_rows})")
     print(f"  final (t, x, v): flexflight {ff_last}, FMPy {py_last}")
     if ff_rows != py_rows or counted[0] != n or ff_rows - 1 != n or max(abs(p - q) for p, q in zip(ff_last, py_last)) > 1e-9:
         print("  MISMATCH: the two runs did not do the same work")
         return 1
     best_ff, best_py = min(t_ff), min(t_py if t_py else [float("nan")])
-    print(f"  flexflight run      {best_ff:8.3f} s  ({1e6 * best_ff / n:.3f} us/step, process start, unzip and CSV included; "
+    print(f"  flexflight run      {best_ff:8.3f} s  ({1e6 * best_ff / n:.3f} us/step, process start, unzip and {a.format} file included; "
           f"best of {len(t_ff)})")
     print(f"  fmpy simulate_fmu   {best_py:8.3f} s  ({1e6 * best_py / n:.3f} us/step, in memory, interpreter start excluded; "
           f"best of {len(t_py)})")

@@ -23,34 +23,25 @@
 namespace flexflight::master {
 namespace {
 
-constexpr std::size_t kBufferBytes = 1 << 20;
-constexpr std::size_t kCountDigits = 20;  // .npy: the row count, right-aligned in a fixed field
+constexpr std::size_t kChunkBytes = 1 << 20;  // raw rows per chunk (two chunks: double buffering)
+constexpr std::size_t kCountDigits = 20;       // .npy: the row count, right-aligned in a fixed field
 constexpr char kNpyMagic[] = "\x93NUMPY";
+// Longest encodings: a double's shortest round-trip string ("-2.2250738585072014e-308"), an
+// int32, the time ("-9223372036.854775807").
+constexpr std::size_t kRealChars = 24, kIntChars = 11, kTimeChars = 22;
 
 // Shortest decimal that reads back to the same double (round-trip exact, as %.17g, but shorter
-// and without printf's cost).
-void appendReal(std::string& line, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  line.append(buf, static_cast<std::size_t>(r.ptr - buf));
-}
-
-void appendInt(std::string& line, long long v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  line.append(buf, static_cast<std::size_t>(r.ptr - buf));
-}
+// and without printf's cost). No allocation: also used by the crash handler.
+char* putReal(char* p, double v) { return std::to_chars(p, p + kRealChars + 1, v).ptr; }
 
 // The exact decimal of t ns in seconds ("0.001", "12", "-0.5"): it reads back to toSeconds(t)
 // (both correctly rounded) and costs an integer conversion instead of a double's.
-void appendTime(std::string& line, Ticks t) {
-  char buf[40];
-  char* p = buf;
+char* putTime(char* p, Ticks t) {
   if (t < 0) {
     *p++ = '-';
     t = -t;
   }
-  p = std::to_chars(p, buf + 24, t / kTicksPerSecond).ptr;
+  p = std::to_chars(p, p + 20, t / kTicksPerSecond).ptr;
   Ticks ns = t % kTicksPerSecond;
   if (ns != 0) {
     char f[9];
@@ -61,16 +52,7 @@ void appendTime(std::string& line, Ticks t) {
     std::memcpy(p, f, static_cast<std::size_t>(n));
     p += n;
   }
-  line.append(buf, static_cast<std::size_t>(p - buf));
-}
-
-void appendQuoted(std::string& line, const std::string& s) {
-  line += '"';
-  for (char c : s) {
-    if (c == '"') line += '"';
-    line += c;
-  }
-  line += '"';
+  return p;
 }
 
 timespec coarseNow() {
@@ -103,7 +85,7 @@ const char* npyType(VarType t) {
   return nullptr;
 }
 
-std::size_t npySize(VarType t) { return t == VarType::Real ? 8 : t == VarType::Integer ? 4 : 1; }
+std::size_t rawSize(VarType t) { return t == VarType::Real ? 8 : t == VarType::Boolean ? 1 : 4; }
 
 // `rows` right-aligned in kCountDigits characters, without printf (used by a signal handler).
 void formatCount(char* out, std::uint64_t rows) {
@@ -161,10 +143,18 @@ void ResultWriter::prepare() {
       if (!seen.insert(c.header).second)
         throw Error(file_.string() + ": column '" + c.header + "' appears twice: .npy fields must have distinct names");
     }
-    recordBytes_ = 8;
-    for (const auto& c : columns_) recordBytes_ += npySize(c.type);
-    if (recordBytes_ > kBufferBytes) throw Error(file_.string() + ": " + std::to_string(columns_.size()) + " columns: a .npy row would not fit the 1 MiB buffer");
   }
+  rawBytes_ = 8;
+  rowBound_ = kTimeChars + 1;
+  for (const auto& c : columns_) {
+    rawBytes_ += rawSize(c.type);
+    rowBound_ += 1 + (c.type == VarType::Real ? kRealChars : c.type == VarType::Integer ? kIntChars : c.type == VarType::Boolean ? 1 : 2);
+  }
+  recordBytes_ = rawBytes_;  // .npy: float64 time instead of int64 ticks, the rest as is
+  chunkBytes_ = std::max(kChunkBytes, 64 * rawBytes_);
+  for (auto& c : chunks_) c.raw.reset(new char[chunkBytes_]);  // not value-initialised: no start-up cost
+  outCap_ = std::max(format_ == ResultFormat::npy ? chunkBytes_ : chunkBytes_ / rawBytes_ * rowBound_, std::size_t{1} << 16);
+  out_.reset(new char[outCap_]);
   // One get call per slave and type, in column order within the group.
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     const auto& c = columns_[k];
@@ -176,7 +166,9 @@ void ResultWriter::prepare() {
     g->columns.push_back(k);
   }
   last_.assign(columns_.size(), 0.0);
-  strings_.assign(columns_.size(), std::string());
+  lastStrings_.assign(columns_.size(), std::string());
+  allReal_ = std::all_of(columns_.begin(), columns_.end(), [](const OutputColumn& c) { return c.type == VarType::Real; });
+  hasStrings_ = std::any_of(columns_.begin(), columns_.end(), [](const OutputColumn& c) { return c.type == VarType::String; });
 }
 
 void ResultWriter::open(int flags) {
@@ -184,10 +176,7 @@ void ResultWriter::open(int flags) {
   if (fd_ < 0)
     throw Error(file_.string() + ": cannot open for writing (" + std::strerror(errno) +
                 "; does the directory exist and is it writable?)");
-  // Not value-initialised: zeroing 1 MiB is measurable in a short run's start-up.
-  buf_.reset(new char[kBufferBytes]);
-  cap_ = kBufferBytes;
-  lastFlush_ = coarseNow();
+  lastSubmit_ = coarseNow();
 }
 
 ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, ResultFormat format)
@@ -196,14 +185,14 @@ ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<Output
   open(O_CREAT | O_TRUNC);
   const std::string h = makeHeader();
   headerBytes_ = format_ == ResultFormat::npy ? h.size() : 0;
-  append(h.data(), h.size());
-  bytes_ = h.size();
-  flush();
+  if (!writeAll(h.data(), h.size())) throw Error(file_.string() + ": write failed (" + std::strerror(errno) + "; disk full?)");
+  fileBytes_ = h.size();
+  startWriter();
 }
 
 ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, ResultFormat format,
                            std::uint64_t bytes, std::size_t rows)
-    : file_(file), format_(format), columns_(std::move(columns)), rows_(rows), bytes_(bytes) {
+    : file_(file), format_(format), columns_(std::move(columns)), rows_(rows) {
   prepare();
   std::string expected = makeHeader();
   {
@@ -211,8 +200,8 @@ ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<Output
     std::string head(expected.size(), '\0');
     if (!in || !in.read(head.data(), static_cast<std::streamsize>(head.size())))
       throw Error(file.string() + ": cannot resume: the result file of the interrupted run is missing or shorter than its header");
-    if (format_ == ResultFormat::npy) std::copy_n(head.begin() + static_cast<std::ptrdiff_t>(countAt_), kCountDigits,
-                                                  expected.begin() + static_cast<std::ptrdiff_t>(countAt_));
+    if (format_ == ResultFormat::npy)
+      std::copy_n(head.begin() + static_cast<std::ptrdiff_t>(countAt_), kCountDigits, expected.begin() + static_cast<std::ptrdiff_t>(countAt_));
     if (head != expected)
       throw Error(file.string() + ": cannot resume: its header differs from the scenario's columns (or it is not a " +
                   extension(format_) + " result file)");
@@ -231,7 +220,10 @@ ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<Output
   // Not O_APPEND: pwrite of the .npy row count must land in the header (Linux appends otherwise).
   open(0);
   if (::lseek(fd_, 0, SEEK_END) < 0) throw Error(file.string() + ": cannot seek to its end (" + std::strerror(errno) + ")");
-  if (format_ == ResultFormat::npy) writeRowCount(rows_);
+  fileBytes_ = bytes;
+  fileRows_ = rows;
+  if (format_ == ResultFormat::npy) writeRowCount(rows);
+  startWriter();
 }
 
 ResultWriter::~ResultWriter() {
@@ -240,82 +232,202 @@ ResultWriter::~ResultWriter() {
   } catch (const Error&) {
     // Reported by the explicit flush() of the run; a destructor must not throw.
   }
+  if (writer_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    writer_.join();
+  }
   if (fd_ >= 0) ::close(fd_);
 }
 
-void ResultWriter::writeOut(const char* p, std::size_t n) {
+bool ResultWriter::writeAll(const char* p, std::size_t n) noexcept {
   while (n > 0) {
     const ssize_t w = ::write(fd_, p, n);
     if (w < 0) {
       if (errno == EINTR) continue;
-      throw Error(file_.string() + ": write failed (" + std::strerror(errno) + "; disk full?)");
+      return false;
     }
     p += w;
     n -= static_cast<std::size_t>(w);
   }
+  return true;
 }
 
-void ResultWriter::writeRowCount(std::uint64_t rows) {
+void ResultWriter::writeRowCount(std::uint64_t rows) noexcept {
   char digits[kCountDigits];
   formatCount(digits, rows);
-  if (::pwrite(fd_, digits, kCountDigits, static_cast<off_t>(countAt_)) != static_cast<ssize_t>(kCountDigits))
-    throw Error(file_.string() + ": cannot update the row count in the .npy header (" + std::strerror(errno) + ")");
+  // A failed update leaves a smaller count: the file still loads, with fewer rows.
+  (void)!::pwrite(fd_, digits, kCountDigits, static_cast<off_t>(countAt_));
+}
+
+std::size_t ResultWriter::encode(const Chunk& c, char* out) const noexcept {
+  const std::size_t n = c.rows.load(std::memory_order_acquire);
+  const char* r = c.raw.get();
+  char* p = out;
+  if (format_ == ResultFormat::npy) {
+    for (std::size_t k = 0; k < n; ++k, r += rawBytes_) {
+      Ticks t;
+      std::memcpy(&t, r, 8);
+      const double time = toSeconds(t);
+      std::memcpy(p, &time, 8);
+      std::memcpy(p + 8, r + 8, rawBytes_ - 8);
+      p += recordBytes_;
+    }
+    return static_cast<std::size_t>(p - out);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    Ticks t;
+    std::memcpy(&t, r, 8);
+    r += 8;
+    p = putTime(p, t);
+    for (const auto& col : columns_) {
+      *p++ = ',';
+      switch (col.type) {
+        case VarType::Real: {
+          double v;
+          std::memcpy(&v, r, 8);
+          p = putReal(p, v);
+          r += 8;
+          break;
+        }
+        case VarType::Integer: {
+          std::int32_t v;
+          std::memcpy(&v, r, 4);
+          p = std::to_chars(p, p + kIntChars, v).ptr;
+          r += 4;
+          break;
+        }
+        case VarType::Boolean: *p++ = *r++ ? '1' : '0'; break;
+        case VarType::String: {
+          std::uint32_t i;
+          std::memcpy(&i, r, 4);
+          r += 4;
+          *p++ = '"';
+          for (char ch : c.strings[i]) {
+            if (ch == '"') *p++ = '"';
+            *p++ = ch;
+          }
+          *p++ = '"';
+          break;
+        }
+      }
+    }
+    *p++ = '\n';
+  }
+  return static_cast<std::size_t>(p - out);
+}
+
+void ResultWriter::startWriter() {
+  writer_ = std::thread([this] { writerLoop(); });
+}
+
+void ResultWriter::writerLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [&] { return stop_ || pending_.load() >= 0; });
+    const int k = pending_.load();
+    if (k < 0) return;  // stop_ and nothing left
+    lock.unlock();
+    const Chunk& c = chunks_[k];
+    const std::size_t n = encode(c, out_.get());
+    const bool ok = writeAll(out_.get(), n);
+    const int err = errno;
+    if (ok) {
+      fileBytes_ += n;
+      fileRows_ += c.rows.load();
+      // The rows are in the file before the header counts them.
+      if (format_ == ResultFormat::npy) writeRowCount(fileRows_.load());
+    }
+    lock.lock();
+    if (!ok && writeError_.empty())
+      writeError_ = file_.string() + ": write failed (" + std::strerror(err) + "; disk full?): " + std::to_string(c.rows.load()) +
+                    " rows lost";
+    pending_.store(-1);
+    idle_.notify_all();
+  }
+}
+
+void ResultWriter::waitIdle(std::unique_lock<std::mutex>& lock) {
+  idle_.wait(lock, [&] { return pending_.load() < 0; });
+}
+
+void ResultWriter::rethrowWriteError() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!writeError_.empty()) {
+    std::string e = writeError_;
+    writeError_.clear();
+    throw Error(e);
+  }
+}
+
+void ResultWriter::submit() {
+  const int f = fill_.load(std::memory_order_relaxed);
+  if (chunks_[f].rows.load(std::memory_order_relaxed) == 0) return;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    waitIdle(lock);  // the other chunk is free once the writer is idle
+    Chunk& next = chunks_[1 - f];
+    next.used.store(0, std::memory_order_relaxed);
+    next.rows.store(0, std::memory_order_relaxed);
+    next.strings.clear();
+    next.encodedBound = 0;
+    pending_.store(f);
+    // The crash handler must see the hand-over before the new fill chunk.
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    fill_.store(1 - f, std::memory_order_relaxed);
+  }
+  wake_.notify_one();
+  lastSubmit_ = coarseNow();
 }
 
 void ResultWriter::flush() {
   if (fd_ < 0) return;
-  std::size_t done = flushed_.load(std::memory_order_relaxed);
-  const std::size_t used = used_.load(std::memory_order_relaxed);
-  const bool any = done < used;
-  while (done < used) {
-    const ssize_t w = ::write(fd_, buf_.get() + done, used - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      throw Error(file_.string() + ": write failed (" + std::strerror(errno) + "; disk full?)");
-    }
-    done += static_cast<std::size_t>(w);
-    flushed_.store(done, std::memory_order_relaxed);
-    std::atomic_signal_fence(std::memory_order_seq_cst);
+  submit();
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    waitIdle(lock);
   }
-  // used_ first: the handler writes [flushed_, used_) and must never see used_ > 0 with old rows.
-  used_.store(0, std::memory_order_relaxed);
-  std::atomic_signal_fence(std::memory_order_seq_cst);
-  flushed_.store(0, std::memory_order_relaxed);
-  // The rows are in the file before the header counts them.
-  if (any && format_ == ResultFormat::npy) writeRowCount(rows_);
-  lastFlush_ = coarseNow();
+  rethrowWriteError();
 }
 
 void ResultWriter::flushAfterCrash() noexcept {
-  if (fd_ < 0 || !buf_) return;
-  std::size_t done = flushed_.load(std::memory_order_relaxed);
-  const std::size_t used = used_.load(std::memory_order_relaxed);
-  while (done < used) {
-    const ssize_t w = ::write(fd_, buf_.get() + done, used - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) break;
-    done += static_cast<std::size_t>(w);
+  if (fd_ < 0) return;
+  // The writer thread runs on while this (crashed) thread handles the signal: let it finish the
+  // chunk it has (at most ~5 s), then write the rest from here.
+  for (int k = 0; k < 5000 && pending_.load() >= 0; ++k) {
+    const timespec ms{0, 1000000};
+    ::nanosleep(&ms, nullptr);
   }
-  if (format_ == ResultFormat::npy && recordBytes_ > 0) {
-    const off_t size = ::lseek(fd_, 0, SEEK_END);
-    if (size < static_cast<off_t>(headerBytes_)) return;
-    char digits[kCountDigits];
-    formatCount(digits, (static_cast<std::uint64_t>(size) - headerBytes_) / recordBytes_);
-    (void)!::pwrite(fd_, digits, kCountDigits, static_cast<off_t>(countAt_));
-  }
+  if (pending_.load() >= 0) return;  // a stuck write: leave the file as it is
+  const Chunk& c = chunks_[fill_.load(std::memory_order_relaxed)];
+  const std::size_t n = encode(c, out_.get());
+  if (!writeAll(out_.get(), n)) return;
+  if (format_ == ResultFormat::npy) writeRowCount(fileRows_.load() + c.rows.load());
 }
 
-void ResultWriter::append(const char* p, std::size_t n) {
-  if (used_.load(std::memory_order_relaxed) + n > cap_) flush();
-  if (n > cap_) {
-    writeOut(p, n);
-    return;
+void ResultWriter::writeRaw(Chunk& c, char* r) {
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    switch (columns_[k].type) {
+      case VarType::Real: std::memcpy(r, &last_[k], 8); r += 8; break;
+      case VarType::Integer: {
+        const auto v = static_cast<std::int32_t>(last_[k]);
+        std::memcpy(r, &v, 4);
+        r += 4;
+        break;
+      }
+      case VarType::Boolean: *r++ = last_[k] != 0.0 ? 1 : 0; break;
+      case VarType::String: {
+        const auto i = static_cast<std::uint32_t>(c.strings.size());
+        c.strings.push_back(lastStrings_[k]);
+        std::memcpy(r, &i, 4);
+        r += 4;
+        break;
+      }
+    }
   }
-  const std::size_t used = used_.load(std::memory_order_relaxed);
-  std::memcpy(buf_.get() + used, p, n);
-  // The row's bytes are in the buffer before the handler can see the new length.
-  std::atomic_signal_fence(std::memory_order_seq_cst);
-  used_.store(used + n, std::memory_order_relaxed);
 }
 
 void ResultWriter::writeRow(System& system, Ticks t) {
@@ -337,59 +449,45 @@ void ResultWriter::writeRow(System& system, Ticks t) {
         break;
       case VarType::String:
         s.getString(g.vrs, strs_);
-        for (std::size_t k = 0; k < n; ++k) strings_[g.columns[k]] = strs_[k];
+        for (std::size_t k = 0; k < n; ++k) lastStrings_[g.columns[k]] = strs_[k];
         break;
     }
   }
-  if (format_ == ResultFormat::csv) encodeCsv(t);
-  else encodeNpy(t);
+  // Room for the raw row in the chunk and for its encoding in the output buffer.
+  std::size_t bound = rowBound_;
+  if (hasStrings_)
+    for (std::size_t k = 0; k < columns_.size(); ++k)
+      if (columns_[k].type == VarType::String) bound += 2 * lastStrings_[k].size();
+  Chunk* c = &chunks_[fill_.load(std::memory_order_relaxed)];
+  if (c->used.load(std::memory_order_relaxed) + rawBytes_ > chunkBytes_ || c->encodedBound + bound > outCap_) {
+    submit();
+    rethrowWriteError();
+    c = &chunks_[fill_.load(std::memory_order_relaxed)];
+    if (bound > outCap_) {  // one row with huge strings: an output buffer that holds it
+      flush();
+      outCap_ = 2 * bound;
+      out_.reset(new char[outCap_]);
+    }
+  }
+  const std::size_t used = c->used.load(std::memory_order_relaxed);
+  char* r = c->raw.get() + used;
+  std::memcpy(r, &t, 8);
+  r += 8;
+  if (allReal_) {
+    std::memcpy(r, last_.data(), 8 * last_.size());
+  } else {
+    writeRaw(*c, r);
+  }
+  c->encodedBound += bound;  // The row is complete before the handler (or the writer) can count it.
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+  c->used.store(used + rawBytes_, std::memory_order_relaxed);
+  c->rows.store(c->rows.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   ++rows_;
   // The clock every 64 rows: a row can cost less than reading it.
-  if ((rows_ & 63) == 0 && secondsBetween(lastFlush_, coarseNow()) >= kFlushSeconds) flush();
-}
-
-void ResultWriter::encodeCsv(Ticks t) {
-  line_.clear();
-  appendTime(line_, t);
-  for (std::size_t k = 0; k < columns_.size(); ++k) {
-    line_ += ',';
-    switch (columns_[k].type) {
-      case VarType::Real: appendReal(line_, last_[k]); break;
-      case VarType::Integer: appendInt(line_, static_cast<long long>(last_[k])); break;
-      case VarType::Boolean: line_ += last_[k] != 0.0 ? '1' : '0'; break;
-      case VarType::String: appendQuoted(line_, strings_[k]); break;
-    }
+  if ((rows_ & 63) == 0 && secondsBetween(lastSubmit_, coarseNow()) >= kFlushSeconds) {
+    submit();
+    rethrowWriteError();
   }
-  line_ += '\n';
-  append(line_.data(), line_.size());
-  bytes_ += line_.size();
-}
-
-void ResultWriter::encodeNpy(Ticks t) {
-  // Straight into the buffer (a record is far smaller than it).
-  if (used_.load(std::memory_order_relaxed) + recordBytes_ > cap_) flush();
-  const std::size_t used = used_.load(std::memory_order_relaxed);
-  char* p = buf_.get() + used;
-  const double time = toSeconds(t);
-  std::memcpy(p, &time, 8);
-  p += 8;
-  for (std::size_t k = 0; k < columns_.size(); ++k) {
-    switch (columns_[k].type) {
-      case VarType::Real: std::memcpy(p, &last_[k], 8); p += 8; break;
-      case VarType::Integer: {
-        const auto v = static_cast<std::int32_t>(last_[k]);
-        std::memcpy(p, &v, 4);
-        p += 4;
-        break;
-      }
-      case VarType::Boolean: *p++ = last_[k] != 0.0 ? 1 : 0; break;
-      case VarType::String: break;  // refused in prepare()
-    }
-  }
-  // The record is in the buffer before the handler can see the new length.
-  std::atomic_signal_fence(std::memory_order_seq_cst);
-  used_.store(used + recordBytes_, std::memory_order_relaxed);
-  bytes_ += recordBytes_;
 }
 
 // --- reading ---------------------------------------------------------------------------------

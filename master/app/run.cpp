@@ -490,6 +490,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
       for (const auto& [k, v] : describe(cs)) j << ", " << jsonString(k) << ": " << jsonString(v);
       j << "},\n  \"result\": {\"ok\": " << (r.ok ? "true" : "false") << ", \"error\": " << (r.ok ? "null" : jsonString(r.error))
         << ", \"steps\": " << r.steps << ", \"timeReached\": " << jsonNumber(toSeconds(r.tEnd)) << ", \"rows\": " << csv.rows()
+        << ", \"resultFile\": " << jsonString(fs::absolute(csvPath).string()) << ", \"resultFormat\": " << jsonString(extension(opt.format) + 1)
         << ", \"wallSeconds\": " << jsonNumber(wallTotal) << ", \"resumed\": " << (checkpoint ? "true" : "false") << "},\n"
         << "  \"convergence\": {\"iterations\": " << st.iterations << ", \"iterationsPerStep\": "
         << jsonNumber(st.steps ? static_cast<double>(st.iterations) / static_cast<double>(st.steps) : 0.0)

@@ -7,19 +7,26 @@
 // the raw little-endian values (time and Reals float64, Integers int32, Booleans bool): no
 // formatting at all, which is what a cheap FMU's long run spends most of its time on with CSV.
 //
-// Rows are buffered (one write(2) per 1 MiB or per kFlushSeconds of wall time); flush() writes
-// them out and must be called at the end of a run, on its error paths and before a checkpoint
-// records bytes(); flushAfterCrash() does it from a signal handler. An .npy header's row count is
-// rewritten after every flush, so a file cut by a crash or a kill still loads (its rows so far).
+// The time loop only copies each row's raw values into a 1 MiB chunk; a writer thread encodes
+// full chunks (CSV text or .npy records) and writes them (double buffering), so on two cores the
+// formatting and the write(2) run beside the FMUs instead of after them. flush() hands over the
+// current chunk and waits until everything is in the file; it must be called at the end of a
+// run, on its error paths and before a checkpoint records bytes(). A chunk also goes out after
+// kFlushSeconds of wall time. flushAfterCrash() (signal handler) waits for the writer, encodes and
+// writes the current chunk itself. An .npy header's row count is rewritten after every write, so
+// a file cut by a crash or a kill still loads (the rows so far).
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "flexflight/master/algorithm.hpp"
@@ -41,7 +48,7 @@ struct OutputColumn {
 
 class ResultWriter {
  public:
-  static constexpr double kFlushSeconds = 0.5;  // buffered rows reach the file at least this often
+  static constexpr double kFlushSeconds = 0.5;  // rows reach the file at least this often
   // Creates (truncates) the file and writes the header. Throws Error if it cannot be opened, or
   // for .npy if a column is a String (.npy holds numbers only).
   ResultWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, ResultFormat format = ResultFormat::csv);
@@ -52,19 +59,21 @@ class ResultWriter {
   ~ResultWriter();  // flushes (errors ignored: call flush() to see them)
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
-  // Reads the columns' current values from the system and appends a row at time t.
+  // Reads the columns' current values from the system and appends a row at time t. Throws Error
+  // if an earlier write of the writer thread failed.
   void writeRow(System& system, Ticks t);
-  // Writes the buffered rows to the file. Throws Error if the write fails.
+  // Writes every row so far to the file. Throws Error if a write failed.
   void flush();
-  // flush() for a signal handler (a crash in an FMU): write(2)/pwrite(2) of the complete rows
-  // buffered, no allocation, no exceptions. A row being read when the crash came is not written.
+  // For a signal handler (a crash in an FMU): waits (at most a few seconds) for the writer
+  // thread, then encodes and writes the current chunk with write(2)/pwrite(2): no allocation, no
+  // lock, no exception. A row being read when the crash came is not written.
   void flushAfterCrash() noexcept;
   // The values of the last row (Reals; Integer/Boolean converted), same order as columns().
   const std::vector<double>& lastValues() const { return last_; }
   const std::vector<OutputColumn>& columns() const { return columns_; }
   ResultFormat format() const { return format_; }
-  std::size_t rows() const { return rows_; }
-  std::uint64_t bytes() const { return bytes_; }  // file length so far
+  std::size_t rows() const { return rows_; }  // rows written so far (some may still be in a chunk)
+  std::uint64_t bytes() const { return fileBytes_.load(); }  // file length (exact after flush())
   const std::filesystem::path& file() const { return file_; }
 
  private:
@@ -75,14 +84,26 @@ class ResultWriter {
     std::vector<unsigned> vrs;
     std::vector<std::size_t> columns;
   };
-  void prepare();  // column groups; .npy: checks the columns, record size
+  // Raw rows: int64 ticks, then per column a double, int32, one byte (Boolean) or a uint32 index
+  // into `strings`. `encodedBound` bounds their encoded size (the output buffer must hold it).
+  struct Chunk {
+    std::unique_ptr<char[]> raw;
+    std::atomic<std::size_t> used{0}, rows{0};  // complete rows only (read by the crash handler)
+    std::vector<std::string> strings;
+    std::size_t encodedBound = 0;
+  };
+  void prepare();  // column groups, record sizes; .npy: checks the columns
   void open(int flags);
   std::string makeHeader();  // the file's header (.npy: blank row count; sets countAt_)
-  void append(const char* p, std::size_t n);
-  void writeOut(const char* p, std::size_t n);
-  void writeRowCount(std::uint64_t rows);  // .npy: the shape in the header
-  void encodeCsv(Ticks t);
-  void encodeNpy(Ticks t);
+  void startWriter();
+  void writerLoop();
+  void writeRaw(Chunk& c, char* r);   // last_ (and lastStrings_) as a raw row at r
+  void submit();                      // the fill chunk to the writer (waits while it is busy)
+  void waitIdle(std::unique_lock<std::mutex>& lock);
+  void rethrowWriteError();
+  std::size_t encode(const Chunk& c, char* out) const noexcept;  // -> bytes
+  bool writeAll(const char* p, std::size_t n) noexcept;          // false: errno set
+  void writeRowCount(std::uint64_t rows) noexcept;               // .npy: the shape in the header
 
   std::filesystem::path file_;
   ResultFormat format_;
@@ -90,23 +111,29 @@ class ResultWriter {
   std::vector<OutputColumn> columns_;
   std::vector<Group> groups_;
   std::vector<double> last_;
-  std::vector<std::string> strings_;  // String columns' values of the row being written
-  std::vector<double> reals_;         // scratch for the get calls
+  std::vector<double> reals_;  // scratch for the get calls
   std::vector<int> ints_;
   std::vector<bool> bools_;
-  std::vector<std::string> strs_;
-  std::string line_;
-  std::size_t headerBytes_ = 0;  // .npy: header length (the rows follow)
-  std::size_t countAt_ = 0;      // .npy: offset of the row count's digits in the header
-  std::size_t recordBytes_ = 0;  // .npy: bytes per row
-  // buf_[flushed_, used_) is written, complete rows only; atomics (lock-free, relaxed) so that
-  // the signal handler sees the values stored before the signal.
-  std::unique_ptr<char[]> buf_;
-  std::size_t cap_ = 0;
-  std::atomic<std::size_t> used_{0}, flushed_{0};
-  timespec lastFlush_{};
+  std::vector<std::string> strs_, lastStrings_;
+  bool allReal_ = false, hasStrings_ = false;
+  std::size_t rawBytes_ = 0;      // bytes per raw row
+  std::size_t rowBound_ = 0;      // encoded bytes per row, at most (String cells apart)
+  std::size_t headerBytes_ = 0;   // .npy: header length (the rows follow)
+  std::size_t countAt_ = 0;       // .npy: offset of the row count's digits in the header
+  std::size_t recordBytes_ = 0;   // .npy: bytes per row in the file
+  std::size_t chunkBytes_ = 0, outCap_ = 0;
+  Chunk chunks_[2];
+  std::atomic<int> fill_{0};          // the chunk the time loop fills
+  std::unique_ptr<char[]> out_;       // encoded bytes (writer thread, or the crash handler)
+  std::thread writer_;
+  std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::atomic<int> pending_{-1};      // chunk handed to the writer and not yet written
+  bool stop_ = false;                 // guarded by mutex_
+  std::string writeError_;            // guarded by mutex_
+  std::atomic<std::uint64_t> fileBytes_{0}, fileRows_{0};
+  timespec lastSubmit_{};
   std::size_t rows_ = 0;
-  std::uint64_t bytes_ = 0;
 };
 
 // A result file read back (tests, the sweep table, the flutter fit): a numeric CSV with a header
