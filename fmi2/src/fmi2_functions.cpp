@@ -112,7 +112,7 @@ fmi2Status setValues(fmi2Component c, const char* call, ff::Type type, const fmi
   }
   // Validate everything first so that a rejected call changes nothing.
   for (size_t i = 0; i < nvr; ++i) {
-    const ff::VariableInfo* v = lookup(vr[i], type);
+    const ff::VariableInfo* v = lookup(inst, vr[i], type);
     if (!v) {
       inst->error(std::string(call) + ": no " + ff::toString(type) + " variable has valueReference " +
                   std::to_string(vr[i]));
@@ -183,7 +183,7 @@ fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi
   if (st > fmi2Warning) return st;
   const auto& b = inst->model->bindings();
   for (size_t i = 0; i < nvr; ++i) {
-    if (!lookup(vr[i], type)) {
+    if (!lookup(inst, vr[i], type)) {
       inst->error(std::string(call) + ": no " + ff::toString(type) + " variable has valueReference " +
                   std::to_string(vr[i]));
       return fmi2Error;
@@ -239,6 +239,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->loggingOn = loggingOn != fmi2False;
     inst->categoryOn.assign(info.nLogCategories, true);
     inst->resourceDir = uriToPath(fmuResourceLocation);
+    inst->byVr = indexByVr();
     inst->model = makeModel(inst.get());
     return inst.release();
   } catch (const std::exception& e) {
@@ -384,7 +385,7 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
     return fmi2Error;
   }
   for (size_t i = 0; i < nvr; ++i) {
-    const ff::VariableInfo* v = lookup(vr[i], ff::Type::Real);
+    const ff::VariableInfo* v = lookup(inst, vr[i], ff::Type::Real);
     if (!v || v->causality != ff::Causality::input) {
       inst->error("fmi2SetRealInputDerivatives: valueReference " + std::to_string(vr[i]) + " is not a Real input");
       return fmi2Error;

@@ -87,6 +87,9 @@ struct Instance {
   double tStop = 0.0;
   bool dirty = true;  // inputs/parameters changed since outputs were last computed
   fmi2Status lastStepStatus = fmi2OK;
+  // Variable table entry by value reference (nullptr: none): get/set look up in O(1), not by
+  // scanning the table (an FMU with hundreds of variables is read every step).
+  std::vector<const ff::VariableInfo*> byVr;
 
   void log(fmi2Status status, const char* category, const std::string& msg) const {
     if (!logger) return;
@@ -122,11 +125,20 @@ inline bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
   return false;
 }
 
-inline const ff::VariableInfo* lookup(fmi2ValueReference vr, ff::Type type) {
+inline std::vector<const ff::VariableInfo*> indexByVr() {
   const ff::ModelInfo& info = ff::modelInfo();
-  for (std::size_t i = 0; i < info.nVariables; ++i)
-    if (info.variables[i].vr == vr && info.variables[i].type == type) return &info.variables[i];
-  return nullptr;
+  std::vector<const ff::VariableInfo*> byVr;
+  for (std::size_t i = 0; i < info.nVariables; ++i) {
+    const unsigned vr = info.variables[i].vr;
+    if (vr >= byVr.size()) byVr.resize(vr + 1, nullptr);
+    byVr[vr] = &info.variables[i];
+  }
+  return byVr;
+}
+
+inline const ff::VariableInfo* lookup(const Instance* inst, fmi2ValueReference vr, ff::Type type) {
+  const ff::VariableInfo* v = vr < inst->byVr.size() ? inst->byVr[vr] : nullptr;
+  return v && v->type == type ? v : nullptr;
 }
 
 // Runs f, mapping exceptions to FMI statuses; a failure inside the model moves to `onError`.
