@@ -404,6 +404,7 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
   auto& der = inst->model->inputDerivatives();
   for (size_t i = 0; i < nvr; ++i) der[vr[i]] = value[i];
   inst->model->inputDerivativeTime() = inst->time;
+  inst->derivativesSet = true;
   return fmi2OK;
 }
 
@@ -447,8 +448,11 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     inst->time = t + h;
     inst->dirty = false;
     // Input derivatives hold for one communication step only.
-    auto& der = inst->model->inputDerivatives();
-    std::fill(der.begin(), der.end(), 0.0);
+    if (inst->derivativesSet) {
+      auto& der = inst->model->inputDerivatives();
+      std::fill(der.begin(), der.end(), 0.0);
+      inst->derivativesSet = false;
+    }
     if (inst->model->terminateRequested()) {
       inst->lastStepStatus = fmi2Discard;
       inst->state = State::stepFailed;

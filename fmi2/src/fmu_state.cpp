@@ -68,6 +68,7 @@ void applySnapshot(Instance* inst, const Snapshot& s) {
   ff::StateReader m(s.model.data(), s.model.size());
   inst->model->loadState(m);
   inst->model->inputDerivatives() = s.inputDerivatives;
+  inst->derivativesSet = true;  // conservatively: cleared after the next step
   inst->model->inputDerivativeTime() = s.inputDerivativeTime;
   inst->model->setTerminateRequested(s.terminateRequested);
   inst->state = s.state;

@@ -90,6 +90,7 @@ struct Instance {
   // Variable table entry by value reference (nullptr: none): get/set look up in O(1), not by
   // scanning the table (an FMU with hundreds of variables is read every step).
   std::vector<const ff::VariableInfo*> byVr;
+  bool derivativesSet = false;  // input derivatives may be non-zero (cleared after a step)
 
   void log(fmi2Status status, const char* category, const std::string& msg) const {
     if (!logger) return;
@@ -128,6 +129,7 @@ inline bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
 inline std::vector<const ff::VariableInfo*> indexByVr() {
   const ff::ModelInfo& info = ff::modelInfo();
   std::vector<const ff::VariableInfo*> byVr;
+  bool derivativesSet = false;  // input derivatives may be non-zero (cleared after a step)
   for (std::size_t i = 0; i < info.nVariables; ++i) {
     const unsigned vr = info.variables[i].vr;
     if (vr >= byVr.size()) byVr.resize(vr + 1, nullptr);
