@@ -6,10 +6,7 @@
 //   named, the rows before the crash in the CSV.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -22,47 +19,17 @@
 #include "flexflight/master/checkpoint.hpp"
 #include "flexflight/master/results.hpp"
 #include "rigid_scenario.hpp"
-
-extern char** environ;
+#include "spawn.hpp"
 
 using namespace flexflight::master;
+using fftest::slurp;
+using fftest::spawn;
+using fftest::waitExit;
 namespace fs = std::filesystem;
 
 namespace {
 
 const fs::path kFmus = FLEXFLIGHT_TEST_FMU_DIR;
-const fs::path kBinary = FLEXFLIGHT_BINARY;
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> a = args;
-  a.insert(a.begin(), kBinary.string());
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, kBinary.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-int waitExit(pid_t pid, bool* signaled = nullptr) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (signaled) *signaled = WIFSIGNALED(status);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 
 }  // namespace
 
