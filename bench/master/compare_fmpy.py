@@ -10,12 +10,15 @@ The FMU is expected to be tests/fmus' `mass` (parameters k0, x0 exist: an undamp
 x = cos t, so that the outputs are not trivially zero).
 
 --format npy makes flexflight write results.npy (raw float64 rows, what FMPy's in-memory result
-holds) instead of results.csv (every value formatted as text).
+holds) instead of results.csv (every value formatted as text). --fmpy-csv adds FMPy's own
+write_csv of its result to FMPy's time (both tools then end with a CSV file). flexflight's output
+directory is removed before each of its runs (outside the timing): truncating the previous run's
+file of tens of MB costs ~10 ms on this ext4 (mounted with discard), and FMPy overwrites nothing.
 
 usage: compare_fmpy.py FLEXFLIGHT_BINARY MASS_FMU [--step 1e-3] [--stop 100] [--repeat 3] [--n-sub 1]
-                       [--format csv|npy] [--keep DIR]
+                       [--format csv|npy] [--fmpy-csv] [--keep DIR]
 """
-import argparse, csv, os, subprocess, sys, tempfile, textwrap, time
+import argparse, csv, os, shutil, subprocess, sys, tempfile, textwrap, time
 
 
 def main():
@@ -27,10 +30,12 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--n-sub", type=int, default=1, help="RK4 sub-steps per doStep (1: a cheap FMU)")
     ap.add_argument("--format", choices=("csv", "npy"), default="csv", help="flexflight's result file format")
+    ap.add_argument("--fmpy-csv", action="store_true", help="time FMPy's write_csv of its result too")
     ap.add_argument("--keep", help="write the scenario here and keep flexflight's output (for profiling)")
     a = ap.parse_args()
     try:
         from fmpy import simulate_fmu
+        from fmpy.util import write_csv
     except Exception as e:  # absent or broken: skip cleanly
         print(f"FMPy not available ({e}); skipping the comparison")
         return 0
@@ -68,6 +73,7 @@ def main():
         out = os.path.join(d, "out")
         t_ff = []
         for _ in range(a.repeat):
+            shutil.rmtree(out, ignore_errors=True)
             t0 = time.perf_counter()
             subprocess.run([a.flexflight, "run", ssd, "--out", out, "--no-plot", "--quiet", "--format", a.format], check=True,
                            stdout=subprocess.DEVNULL)
@@ -75,7 +81,7 @@ def main():
         if a.format == "npy":
             import numpy as np  # FMPy needs numpy anyway
             res = np.load(os.path.join(out, "results.npy"))
-            ff_rows, ff_last = len(res), [float(res[-1][c]) for c in ("time", "x", "v")]
+            ff_rows, ff_last = len(res), [float(res[-1][c]) for c in ("time", f"{name}.x", f"{name}.v")]
         else:
             with open(os.path.join(out, "results.csv")) as f:
                 rows = list(csv.reader(f))
@@ -91,6 +97,8 @@ def main():
             # The step counter only on the first run: it adds a Python call per step.
             r = simulate_fmu(fmu, stop_time=a.stop, step_size=a.step, output_interval=a.step, fmi_type="CoSimulation",
                              start_values=params, step_finished=finished if k == 0 else None)
+            if a.fmpy_csv:
+                write_csv(os.path.join(d, "fmpy.csv"), r)
             if k > 0:
                 t_py.append(time.perf_counter() - t0)
         py_rows, py_last = len(r), [float(r[-1][c]) for c in ("time", "x", "v")]
@@ -103,7 +111,8 @@ def main():
     best_ff, best_py = min(t_ff), min(t_py if t_py else [float("nan")])
     print(f"  flexflight run      {best_ff:8.3f} s  ({1e6 * best_ff / n:.3f} us/step, process start, unzip and {a.format} file included; "
           f"best of {len(t_ff)})")
-    print(f"  fmpy simulate_fmu   {best_py:8.3f} s  ({1e6 * best_py / n:.3f} us/step, in memory, interpreter start excluded; "
+    what = "simulate_fmu + write_csv" if a.fmpy_csv else "simulate_fmu, in memory"
+    print(f"  fmpy                {best_py:8.3f} s  ({1e6 * best_py / n:.3f} us/step, {what}, interpreter start excluded; "
           f"best of {len(t_py)})")
     print(f"  ratio fmpy/flexflight: {best_py / best_ff:.1f}x")
     return 0

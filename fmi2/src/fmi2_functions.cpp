@@ -175,19 +175,16 @@ fmi2Status getValues(fmi2Component c, const char* call, ff::Type type, const fmi
                      T value[]) {
   Instance* inst = asInstance(c);
   if (!allowed(inst, call, kGettable)) return fmi2Error;
-  if (nvr > 0 && (!vr || !value)) {
-    inst->error(std::string(call) + ": null value-reference or value array");
-    return fmi2Error;
-  }
+  if (nvr > 0 && (!vr || !value))
+    return fail(inst, [&] { return std::string(call) + ": null value-reference or value array"; });
   const fmi2Status st = refresh(inst, call);
   if (st > fmi2Warning) return st;
   const auto& b = inst->model->bindings();
   for (size_t i = 0; i < nvr; ++i) {
-    if (!lookup(inst, vr[i], type)) {
-      inst->error(std::string(call) + ": no " + ff::toString(type) + " variable has valueReference " +
-                  std::to_string(vr[i]));
-      return fmi2Error;
-    }
+    if (!lookup(inst, vr[i], type))
+      return fail(inst, [&] {
+        return std::string(call) + ": no " + ff::toString(type) + " variable has valueReference " + std::to_string(vr[i]);
+      });
     const void* p = b[vr[i]].ptr;
     if constexpr (std::is_same_v<T, fmi2Real>)
       value[i] = *static_cast<const double*>(p);
@@ -422,23 +419,21 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
   Instance* inst = asInstance(c);
   if (!allowed(inst, "fmi2DoStep", mask({State::stepComplete}))) return fmi2Error;
   const double t = currentCommunicationPoint, h = communicationStepSize;
-  if (!std::isfinite(t) || !std::isfinite(h) || h <= 0.0) {
-    inst->error("fmi2DoStep: communicationStepSize " + std::to_string(h) + " at t = " + std::to_string(t) +
-                " must be finite and > 0");
-    return fmi2Error;
-  }
+  if (!std::isfinite(t) || !std::isfinite(h) || h <= 0.0)
+    return fail(inst, [&] {
+      return "fmi2DoStep: communicationStepSize " + std::to_string(h) + " at t = " + std::to_string(t) + " must be finite and > 0";
+    });
   // The importer's time must be the FMU's: a gap means a lost or repeated step.
   const double tol = 1e-9 * std::max(1.0, std::fabs(inst->time));
-  if (std::fabs(t - inst->time) > tol) {
-    inst->error("fmi2DoStep: currentCommunicationPoint " + std::to_string(t) + " differs from the FMU time " +
-                std::to_string(inst->time));
-    return fmi2Error;
-  }
-  if (inst->stopTimeDefined && t + h > inst->tStop + tol) {
-    inst->error("fmi2DoStep: step to " + std::to_string(t + h) + " goes beyond the stopTime " +
-                std::to_string(inst->tStop) + " given to fmi2SetupExperiment");
-    return fmi2Error;
-  }
+  if (std::fabs(t - inst->time) > tol)
+    return fail(inst, [&] {
+      return "fmi2DoStep: currentCommunicationPoint " + std::to_string(t) + " differs from the FMU time " + std::to_string(inst->time);
+    });
+  if (inst->stopTimeDefined && t + h > inst->tStop + tol)
+    return fail(inst, [&] {
+      return "fmi2DoStep: step to " + std::to_string(t + h) + " goes beyond the stopTime " + std::to_string(inst->tStop) +
+             " given to fmi2SetupExperiment";
+    });
   inst->model->inputDerivativeTime() = t;
   const fmi2Status st = guarded(inst, "fmi2DoStep", [&] {
     inst->model->step(t, h);

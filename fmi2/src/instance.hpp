@@ -118,18 +118,30 @@ inline Instance* asInstance(fmi2Component c) {
   return static_cast<Instance*>(c);
 }
 
+// Logs that `call` is not allowed in the current state; returns false. Cold and out of line so
+// that the check below stays a few instructions in every call (a cheap FMU's step is ~100).
+[[gnu::cold, gnu::noinline]] inline bool refuse(Instance* inst, const char* call) {
+  if (inst) inst->error(std::string(call) + ": not allowed in state '" + stateName(inst->state) + "'");
+  return false;
+}
+
 // Checks that `call` is allowed now; logs and returns false otherwise.
 inline bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
-  if (!inst) return false;
-  if (static_cast<unsigned>(inst->state) & allowedMask) return true;
-  inst->error(std::string(call) + ": not allowed in state '" + stateName(inst->state) + "'");
-  return false;
+  if (inst && (static_cast<unsigned>(inst->state) & allowedMask))
+    return true;
+  return refuse(inst, call);
+}
+
+// Logs msg() as an error and returns fmi2Error (out of line: the message is built only on failure).
+template <class Msg>
+[[gnu::cold, gnu::noinline]] fmi2Status fail(const Instance* inst, const Msg& msg) {
+  inst->error(msg());
+  return fmi2Error;
 }
 
 inline std::vector<const ff::VariableInfo*> indexByVr() {
   const ff::ModelInfo& info = ff::modelInfo();
   std::vector<const ff::VariableInfo*> byVr;
-  bool derivativesSet = false;  // input derivatives may be non-zero (cleared after a step)
   for (std::size_t i = 0; i < info.nVariables; ++i) {
     const unsigned vr = info.variables[i].vr;
     if (vr >= byVr.size()) byVr.resize(vr + 1, nullptr);

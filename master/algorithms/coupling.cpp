@@ -148,6 +148,7 @@ CouplingSettings parseCouplingSettings(const std::string& algorithm, const std::
     else if (n == "minStep") s.minStep = real(n, v, 0, true);
     else if (n == "adaptiveStep") s.adaptive = boolean(n, v);
     else if (n == "adaptTol") s.adaptTol = real(n, v, 0, true);
+    else if (n == "adaptAbsTol") s.adaptAbsTol = real(n, v, 0, false);
     else if (n == "maxStep") s.maxStep = real(n, v, 0, true);
     else if (n == "checkpointSteps") s.checkpointSteps = static_cast<std::uint64_t>(integer(n, v, 0));
     else if (n == "checkpointSeconds") s.checkpointSeconds = real(n, v, 0, false);
@@ -185,6 +186,7 @@ std::map<std::string, std::string> describe(const CouplingSettings& s) {
   m["adaptiveStep"] = s.adaptive ? "true" : "false";
   if (s.adaptive) {
     m["adaptTol"] = sci(s.adaptTol);
+    m["adaptAbsTol"] = sci(s.adaptAbsTol);
     if (s.maxStep) m["maxStep"] = num(*s.maxStep);
   }
   m["checkpointSteps"] = std::to_string(s.checkpointSteps);
@@ -303,7 +305,8 @@ void CouplingEngine::start(Ticks t0) {
   for (auto& l : links_) l.history.assign(1, Sample{t0, l.now});
 }
 
-void CouplingEngine::commit(Ticks tNew) {
+void CouplingEngine::commit(Ticks tNew, bool overTolerance) {
+  if (overTolerance) ++stats_.overTolerance;
   readSources(allSources_);
   for (auto& l : links_) {
     l.history.push_back(Sample{tNew, l.now});
@@ -487,7 +490,7 @@ StepOutcome CouplingEngine::explicitStep(Ticks t, Ticks h) {
   for (auto& l : links_) {
     if (l.fresh) continue;
     const double now = l.now;
-    errorEstimate_ = std::max(errorEstimate_, std::fabs(now - l.predicted) / (settings_.absTol + settings_.adaptTol * std::fabs(now)));
+    errorEstimate_ = std::max(errorEstimate_, std::fabs(now - l.predicted) / (settings_.adaptAbsTol + settings_.adaptTol * std::fabs(now)));
   }
   return StepOutcome::ok;
 }
@@ -691,6 +694,7 @@ std::vector<std::uint8_t> CouplingEngine::saveState() const {
   w.put(stats_.maxIterations);
   w.put(stats_.rejected);
   w.put(stats_.nonConverged);
+  w.put(stats_.overTolerance);
   w.put(stats_.worstResidual);
   w.putVector(stats_.slaveSeconds);
   w.putVector(stats_.iterationHistogram);
@@ -725,6 +729,7 @@ void CouplingEngine::loadState(const std::vector<std::uint8_t>& bytes) {
   stats_.maxIterations = r.get<std::uint64_t>();
   stats_.rejected = r.get<std::uint64_t>();
   stats_.nonConverged = r.get<std::uint64_t>();
+  stats_.overTolerance = r.get<std::uint64_t>();
   stats_.worstResidual = r.get<double>();
   stats_.slaveSeconds = r.getVector<double>();
   stats_.iterationHistogram = r.getVector<std::uint64_t>();

@@ -139,7 +139,7 @@ void ResultWriter::prepare() {
     for (const auto& c : columns_) {
       if (c.type == VarType::String)
         throw Error(file_.string() + ": column '" + c.header +
-                    "' is a String variable: the .npy result format holds numbers only (use --format csv, or leave it out of ff:Output)");
+                    "' is a String variable: the .npy result format holds numbers only (use --format csv, or list only numeric columns in the outputs attribute of ff:Master)");
       if (!seen.insert(c.header).second)
         throw Error(file_.string() + ": column '" + c.header + "' appears twice: .npy fields must have distinct names");
     }
@@ -321,7 +321,25 @@ std::size_t ResultWriter::encode(const Chunk& c, char* out) const noexcept {
 }
 
 void ResultWriter::startWriter() {
-  writer_ = std::thread([this] { writerLoop(); });
+  // Only CSV has encoding worth a thread: an .npy chunk is one memcpy, and a second thread
+  // copying and writing beside the time loop measured no faster (chunks are written inline).
+  if (format_ == ResultFormat::csv) writer_ = std::thread([this] { writerLoop(); });
+}
+
+void ResultWriter::writeChunk(const Chunk& c) {
+  const std::size_t n = encode(c, out_.get());
+  if (!writeAll(out_.get(), n)) {
+    const int err = errno;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (writeError_.empty())
+      writeError_ = file_.string() + ": write failed (" + std::strerror(err) + "; disk full?): " + std::to_string(c.rows.load()) +
+                    " rows lost";
+    return;
+  }
+  fileBytes_ += n;
+  fileRows_ += c.rows.load();
+  // The rows are in the file before the header counts them.
+  if (format_ == ResultFormat::npy) writeRowCount(fileRows_.load());
 }
 
 void ResultWriter::writerLoop() {
@@ -331,20 +349,8 @@ void ResultWriter::writerLoop() {
     const int k = pending_.load();
     if (k < 0) return;  // stop_ and nothing left
     lock.unlock();
-    const Chunk& c = chunks_[k];
-    const std::size_t n = encode(c, out_.get());
-    const bool ok = writeAll(out_.get(), n);
-    const int err = errno;
-    if (ok) {
-      fileBytes_ += n;
-      fileRows_ += c.rows.load();
-      // The rows are in the file before the header counts them.
-      if (format_ == ResultFormat::npy) writeRowCount(fileRows_.load());
-    }
+    writeChunk(chunks_[k]);
     lock.lock();
-    if (!ok && writeError_.empty())
-      writeError_ = file_.string() + ": write failed (" + std::strerror(err) + "; disk full?): " + std::to_string(c.rows.load()) +
-                    " rows lost";
     pending_.store(-1);
     idle_.notify_all();
   }
@@ -366,6 +372,18 @@ void ResultWriter::rethrowWriteError() {
 void ResultWriter::submit() {
   const int f = fill_.load(std::memory_order_relaxed);
   if (chunks_[f].rows.load(std::memory_order_relaxed) == 0) return;
+  if (!writer_.joinable()) {  // written here
+    Chunk& c = chunks_[f];
+    writeChunk(c);
+    // The handler must not write these rows again: the chunk is empty before it is refilled.
+    c.rows.store(0, std::memory_order_relaxed);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    c.used.store(0, std::memory_order_relaxed);
+    c.strings.clear();
+    c.encodedBound = 0;
+    lastSubmit_ = coarseNow();
+    return;
+  }
   {
     std::unique_lock<std::mutex> lock(mutex_);
     waitIdle(lock);  // the other chunk is free once the writer is idle
@@ -408,7 +426,7 @@ void ResultWriter::flushAfterCrash() noexcept {
   if (format_ == ResultFormat::npy) writeRowCount(fileRows_.load() + c.rows.load());
 }
 
-void ResultWriter::writeRaw(Chunk& c, char* r) {
+void ResultWriter::writeCells(Chunk& c, char* r) {
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     switch (columns_[k].type) {
       case VarType::Real: std::memcpy(r, &last_[k], 8); r += 8; break;
@@ -431,6 +449,15 @@ void ResultWriter::writeRaw(Chunk& c, char* r) {
 }
 
 void ResultWriter::writeRow(System& system, Ticks t) {
+  if (allReal_ && groups_.size() == 1) {
+    system.slave(groups_[0].slave).getReal(groups_[0].vrs, last_);  // the common case: straight into last_
+  } else {
+    readGroups(system);
+  }
+  writeRaw(t);
+}
+
+void ResultWriter::readGroups(System& system) {
   for (const auto& g : groups_) {
     Slave& s = system.slave(g.slave);
     const std::size_t n = g.vrs.size();
@@ -453,6 +480,9 @@ void ResultWriter::writeRow(System& system, Ticks t) {
         break;
     }
   }
+}
+
+void ResultWriter::writeRaw(Ticks t) {
   // Room for the raw row in the chunk and for its encoding in the output buffer.
   std::size_t bound = rowBound_;
   if (hasStrings_)
@@ -476,7 +506,7 @@ void ResultWriter::writeRow(System& system, Ticks t) {
   if (allReal_) {
     std::memcpy(r, last_.data(), 8 * last_.size());
   } else {
-    writeRaw(*c, r);
+    writeCells(*c, r);
   }
   c->encodedBound += bound;  // The row is complete before the handler (or the writer) can count it.
   std::atomic_signal_fence(std::memory_order_seq_cst);

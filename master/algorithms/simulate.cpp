@@ -93,6 +93,7 @@ SimulationResult simulate(System& system, CouplingEngine& engine, const std::vec
     // exact integers; one division here, none per step).
     Ticks kGrid = (t - s.start) / grid + 1, kRow = (t - s.start) / rowEvery + 1;
     Ticks nextRow = s.start + kRow * rowEvery;
+    double eRejected = 0;  // adaptive: the error of the step just rejected (0: none)
     while (t < s.stop) {
       const Ticks target = std::min<Ticks>(s.start + kGrid * grid, s.stop);
       const Ticks h = std::min<Ticks>(hNow, target - t);
@@ -108,21 +109,31 @@ SimulationResult simulate(System& system, CouplingEngine& engine, const std::vec
         hNow = std::max<Ticks>(minStep, h / 2);
         continue;
       }
+      bool overTolerance = false;
       if (cs.adaptive) {
         // Error estimate ~ h^(p+1) with p = extrapolation order + 1 (ZOH: p = 1).
         const double e = engine.errorEstimate();
         const double p = cs.extrapolationOrder + 1.0;
         const double factor = e > 0 ? std::clamp(0.9 * std::pow(e, -1.0 / (p + 1.0)), 0.2, 2.0) : 2.0;
-        if (e > 1.0 && engine.canRollback() && h > minStep) {
+        // A smaller step that did not even halve the error (inconsistent interface values at the
+        // start, around an algebraic loop: an error that does not scale with h) is accepted
+        // rather than shrunk down to minStep.
+        const bool shrinkingHelps = eRejected == 0 || e < 0.5 * eRejected;
+        if (e > 1.0 && engine.canRollback() && h > minStep && shrinkingHelps) {
           engine.rollback();
+          eRejected = e;
           hNow = std::max<Ticks>(minStep, static_cast<Ticks>(static_cast<double>(h) * factor));
           continue;
         }
+        eRejected = 0;
+        overTolerance = e > 1.0;
+        // (Starting the step after one cut short to land on a grid point from the planned size
+        // instead was tried: 2 % fewer steps, twice the rejections, no gain.)
         hNow = std::clamp<Ticks>(static_cast<Ticks>(static_cast<double>(h) * factor), minStep, maxStep);
       } else if (hNow < s.step) {
         hNow = std::min<Ticks>(s.step, 2 * h);  // recovered from a discard: grow back
       }
-      engine.commit(t + h);
+      engine.commit(t + h, overTolerance);
       t += h;
       r.steps += 1;
       r.tEnd = t;

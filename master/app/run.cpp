@@ -461,6 +461,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
         << (st.steps ? static_cast<double>(st.iterations) / static_cast<double>(st.steps) : 0.0) << " per step, max "
         << st.maxIterations << "), " << st.rejected << " rejected steps";
     if (st.nonConverged) out << ", " << st.nonConverged << " steps accepted unconverged";
+    if (st.overTolerance) out << ", " << st.overTolerance << " steps accepted above the adaptive tolerance";
     out << "\nwall time per component:";
     for (std::size_t i = 0; i < slaves.size(); ++i)
       out << (i ? ", " : " ") << slaves[i]->name() << " " << std::setprecision(3) << st.slaveSeconds[i] << " s";
@@ -495,6 +496,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
         << "  \"convergence\": {\"iterations\": " << st.iterations << ", \"iterationsPerStep\": "
         << jsonNumber(st.steps ? static_cast<double>(st.iterations) / static_cast<double>(st.steps) : 0.0)
         << ", \"maxIterations\": " << st.maxIterations << ", \"rejectedSteps\": " << st.rejected
+        << ", \"stepsOverTolerance\": " << st.overTolerance
         << ", \"nonConvergedSteps\": " << st.nonConverged << ", \"worstResidualOverTolerance\": " << jsonNumber(st.worstResidual)
         << ", \"iterationHistogram\": [";
       for (std::size_t k = 0; k < st.iterationHistogram.size(); ++k) j << (k ? ", " : "") << st.iterationHistogram[k];

@@ -79,7 +79,7 @@ Measured run(const Rigid& p, std::map<std::string, std::string> master, double s
 
 std::map<std::string, std::string> adaptive(const char* adaptTol, const char* absTol = nullptr) {
   std::map<std::string, std::string> m{{"outputInterval", "0.5"}, {"adaptiveStep", "true"}, {"adaptTol", adaptTol}};
-  if (absTol) m["absTol"] = absTol;
+  if (absTol) m["adaptAbsTol"] = absTol;
   return m;
 }
 
@@ -133,7 +133,7 @@ TEST(AdaptiveStep, TenTimesTighterToleranceGivesAboutTenTimesSmallerError) {
 TEST(AdaptiveStep, RowsAreExactlyAtTheOutputInstants) {
   // 0.3 s does not divide 20 s: rows at k * 0.3 s for k = 0..66, then at the stop time.
   const Rigid p = dampedForced();
-  const Measured a = run(p, {{"outputInterval", "0.3"}, {"adaptiveStep", "true"}, {"adaptTol", "1e-4"}, {"absTol", "1e-4"}}, 20.0, 0.01);
+  const Measured a = run(p, {{"outputInterval", "0.3"}, {"adaptiveStep", "true"}, {"adaptTol", "1e-4"}, {"adaptAbsTol", "1e-4"}}, 20.0, 0.01);
   ASSERT_EQ(a.rc, 0) << a.err;
   const auto& rows = a.table.rows;
   ASSERT_EQ(rows.size(), 68u);

@@ -52,7 +52,10 @@ struct CouplingSettings {
   bool retryDiscard = true;  // fmi2Discard -> restore all states, retry with h/2
   std::optional<double> minStep;   // s; default: step / 1024
   bool adaptive = false;           // explicit: step size from the interface residual
-  double adaptTol = 1e-3;          // relative tolerance of the adaptive step (absolute: absTol)
+  double adaptTol = 1e-3;          // relative tolerance of the adaptive step
+  // Its absolute tolerance, in the units of the coupling signals: where a signal crosses zero
+  // only this bounds the step (the implicit absTol, 1e-10, would collapse it there).
+  double adaptAbsTol = 1e-6;
   std::optional<double> maxStep;   // s; default: the output interval (else the step)
   // checkpoints (0: off)
   std::uint64_t checkpointSteps = 0;
@@ -72,6 +75,7 @@ struct CouplingStats {
   std::uint64_t maxIterations = 0;   // most iterations in one accepted step
   std::uint64_t rejected = 0;        // steps discarded by a slave or rejected by the step control
   std::uint64_t nonConverged = 0;    // accepted although not converged (onNonConvergence="accept")
+  std::uint64_t overTolerance = 0;   // adaptive: accepted above tolerance (at minStep, or a smaller step did not help)
   double worstResidual = 0;          // largest final ||r|| / tolerance of an accepted implicit step
   std::vector<double> slaveSeconds;  // wall time per slave in doStep and state calls
   std::vector<std::uint64_t> iterationHistogram;  // [k]: accepted steps that took k+1 iterations (capped)
@@ -164,15 +168,16 @@ class CouplingEngine {
   // be undone (a slave cannot restore its state), or the implicit iteration does not converge.
   StepOutcome step(Ticks t, Ticks h);
   // After an explicit step with the adaptive step control on (else 0): max over the connections
-  // not known at t + h before the step of |output - extrapolation| / (absTol + adaptTol |output|)
-  // (<= 1: within tolerance).
+  // not known at t + h before the step of |output - extrapolation| / (adaptAbsTol + adaptTol
+  // |output|) (<= 1: within tolerance).
   double errorEstimate() const { return errorEstimate_; }
   // True if the states of the last step's start were saved (rollback possible).
   bool canRollback() const { return statesSaved_; }
   // Back to the start of the last step (the step control rejected it).
   void rollback();
   // Accepts the last step ending at tNew: records the outputs as extrapolation samples.
-  void commit(Ticks tNew);
+  // overTolerance: the adaptive step control accepts it above its tolerance (counted).
+  void commit(Ticks tNew, bool overTolerance = false);
   // Name of the component that discarded the last discarded step.
   const std::string& lastDiscarded() const { return lastDiscarded_; }
   // Iterations of the last step (1 for explicit steps).

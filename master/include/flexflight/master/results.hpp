@@ -7,9 +7,9 @@
 // the raw little-endian values (time and Reals float64, Integers int32, Booleans bool): no
 // formatting at all, which is what a cheap FMU's long run spends most of its time on with CSV.
 //
-// The time loop only copies each row's raw values into a 1 MiB chunk; a writer thread encodes
-// full chunks (CSV text or .npy records) and writes them (double buffering), so on two cores the
-// formatting and the write(2) run beside the FMUs instead of after them. flush() hands over the
+// The time loop only copies each row's raw values into a 1 MiB chunk; for CSV a writer thread
+// formats full chunks and writes them (double buffering), so on two cores the formatting and the
+// write(2) run beside the FMUs instead of after them (.npy chunks are written inline: a memcpy). flush() hands over the
 // current chunk and waits until everything is in the file; it must be called at the end of a
 // run, on its error paths and before a checkpoint records bytes(). A chunk also goes out after
 // kFlushSeconds of wall time. flushAfterCrash() (signal handler) waits for the writer, encodes and
@@ -95,9 +95,12 @@ class ResultWriter {
   void prepare();  // column groups, record sizes; .npy: checks the columns
   void open(int flags);
   std::string makeHeader();  // the file's header (.npy: blank row count; sets countAt_)
-  void startWriter();
+  void startWriter();                 // the writer thread (CSV only)
+  void writeChunk(const Chunk& c);    // encode + write(2); a failure is kept in writeError_
   void writerLoop();
-  void writeRaw(Chunk& c, char* r);   // last_ (and lastStrings_) as a raw row at r
+  void readGroups(System& system);     // the columns' values into last_ / lastStrings_
+  void writeRaw(Ticks t);              // the row (t, last_, lastStrings_) into the fill chunk
+  void writeCells(Chunk& c, char* r);  // last_ (and lastStrings_) as raw cells at r
   void submit();                      // the fill chunk to the writer (waits while it is busy)
   void waitIdle(std::unique_lock<std::mutex>& lock);
   void rethrowWriteError();

@@ -85,7 +85,7 @@ struct MasterSettings {
 inline constexpr const char* kCouplingAttributes[] = {
     "extrapolation", "inputDerivatives", "maxIterations", "absTol", "relTol", "groupTolerances",
     "acceleration", "relaxation", "reuse", "filter", "onNonConvergence", "retryDiscard", "minStep",
-    "adaptiveStep", "adaptTol", "maxStep", "checkpointSteps", "checkpointSeconds"};
+    "adaptiveStep", "adaptTol", "adaptAbsTol", "maxStep", "checkpointSteps", "checkpointSeconds"};
 
 struct Scenario {
   std::filesystem::path file;
