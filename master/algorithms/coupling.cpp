@@ -252,7 +252,9 @@ CouplingEngine::CouplingEngine(System& system, CouplingSettings settings)
   }
   stats_.slaveSeconds.assign(system_.size(), 0.0);
   saved_.resize(system_.size());
-  timers_.resize(system_.size());
+  now_ = [] { return static_cast<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count()); };
+  stepTimers_.resize(system_.size());
+  stateTimers_.resize(system_.size());
   auto batch = [&](std::vector<SourceBatch>& batches, std::size_t k) {
     const Link& l = links_[k];
     auto it = std::find_if(batches.begin(), batches.end(), [&](const SourceBatch& b) { return b.slave == l.from; });
@@ -272,25 +274,28 @@ CouplingEngine::~CouplingEngine() = default;
 // Times one call into slave i (see CallTimer).
 class CouplingEngine::Timed {
  public:
-  Timed(CouplingEngine& e, std::size_t i) : timer_(e.timers_[i]), seconds_(e.stats_.slaveSeconds[i]), on_(--timer_.countdown == 0) {
-    if (on_) w0_ = Clock::now();
+  Timed(const std::function<std::int64_t()>& now, CallTimer& timer, double& seconds)
+      : now_(now), timer_(timer), seconds_(seconds), on_(--timer_.countdown == 0) {
+    if (on_) w0_ = now_();
   }
   ~Timed() {
     if (!on_) return;
-    const double dt = std::chrono::duration<double>(Clock::now() - w0_).count();
-    seconds_ += dt * timer_.stride;
-    if (dt < 2e-6 && timer_.stride < 256) timer_.stride *= 2;
+    const double dt = 1e-9 * static_cast<double>(now_() - w0_);
+    seconds_ += dt * timer_.weight;
+    if (dt < 2e-6 && timer_.stride < 64) timer_.stride *= 2;
     else if (dt > 2e-5) timer_.stride = 1;
-    timer_.countdown = timer_.stride;
+    timer_.random = timer_.random * 1664525u + 1013904223u;  // LCG (Numerical Recipes)
+    timer_.weight = timer_.countdown = 1 + (timer_.random >> 8) % (2 * timer_.stride - 1);
   }
   Timed(const Timed&) = delete;
   Timed& operator=(const Timed&) = delete;
 
  private:
+  const std::function<std::int64_t()>& now_;
   CallTimer& timer_;
   double& seconds_;
   bool on_;
-  Clock::time_point w0_;
+  std::int64_t w0_ = 0;
 };
 
 void CouplingEngine::readSources(const std::vector<SourceBatch>& batches) {
@@ -329,7 +334,7 @@ void CouplingEngine::commit(Ticks tNew, bool overTolerance) {
 
 void CouplingEngine::saveAll() {
   for (std::size_t i = 0; i < system_.size(); ++i) {
-    Timed timed(*this, i);
+    Timed timed(now_, stateTimers_[i], stats_.slaveSeconds[i]);
     try {
       saved_[i] = system_.slave(i).saveState();
     } catch (const Error& e) {
@@ -341,7 +346,7 @@ void CouplingEngine::saveAll() {
 
 void CouplingEngine::restoreAll() {
   for (std::size_t i = 0; i < system_.size(); ++i) {
-    Timed timed(*this, i);
+    Timed timed(now_, stateTimers_[i], stats_.slaveSeconds[i]);
     try {
       system_.slave(i).restoreState(*saved_[i]);
     } catch (const Error& e) {
@@ -361,7 +366,7 @@ void CouplingEngine::rollback() {
 StepOutcome CouplingEngine::timedStep(std::size_t i, Ticks t, Ticks h) {
   StepOutcome r;
   {
-    Timed timed(*this, i);
+    Timed timed(now_, stepTimers_[i], stats_.slaveSeconds[i]);
     r = system_.tryDoStep(i, t, h);
   }
   if (r == StepOutcome::discard) lastDiscarded_ = system_.slave(i).name();

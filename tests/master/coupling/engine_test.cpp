@@ -1,8 +1,10 @@
 // The coupling engine on mock slaves (no FMI): extrapolation values and input derivatives for
 // polynomial signals, implicit iteration on an affine system with a known fixed point (all
-// three accelerations, IQN-ILS reuse), refusal of slaves without state, checkpoint files.
+// three accelerations, IQN-ILS reuse), refusal of slaves without state, checkpoint files, the
+// sampled per-component wall time.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -43,6 +45,7 @@ class Affine final : public Slave {
     for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = b_(i, t_);
   }
   StepOutcome doStep(double t, double h) override {
+    if (onStep) onStep();
     EXPECT_NEAR(t, t_, 1e-12);
     held.push_back(u_);
     derivs.push_back(du_);
@@ -100,6 +103,7 @@ class Affine final : public Slave {
 
   std::vector<std::vector<double>> held, derivs;
   int steps = 0, restores = 0;
+  std::function<void()> onStep;  // extra work in doStep (the wall-time test)
 
  private:
   std::string name_;
@@ -310,4 +314,83 @@ TEST(Checkpoint, FileRoundTripAndEngineState) {
   e2.loadState(e1.saveState());
   EXPECT_EQ(e2.saveState(), e1.saveState());
   EXPECT_EQ(e2.stats().iterations, e1.stats().iterations);
+}
+
+// A slave that only takes time, on a fake clock: its k-th doStep advances the clock by
+// busy(k) (and adds it to `spent`), a state save by 50 ns.
+class Spinner final : public Slave {
+ public:
+  Spinner(std::int64_t& clock, std::function<std::int64_t(int)> busy) : clock_(clock), busy_(std::move(busy)) {}
+  const std::string& name() const override { return name_; }
+  const std::vector<VariableDescription>& variables() const override { return vars_; }
+  void setupExperiment(double, std::optional<double>) override {}
+  void enterInitialization() override {}
+  void exitInitialization() override {}
+  StepOutcome doStep(double, double) override {
+    const std::int64_t d = busy_(k_++);
+    clock_ += d;
+    spent += 1e-9 * static_cast<double>(d);
+    return StepOutcome::ok;
+  }
+  void terminate() override {}
+  void getReal(const std::vector<unsigned>&, std::vector<double>&) override {}
+  void setReal(const std::vector<unsigned>&, const std::vector<double>&) override {}
+  void getInteger(const std::vector<unsigned>&, std::vector<int>&) override {}
+  void setInteger(const std::vector<unsigned>&, const std::vector<int>&) override {}
+  void getBoolean(const std::vector<unsigned>&, std::vector<bool>&) override {}
+  void setBoolean(const std::vector<unsigned>&, const std::vector<bool>&) override {}
+  void getString(const std::vector<unsigned>&, std::vector<std::string>&) override {}
+  void setString(const std::vector<unsigned>&, const std::vector<std::string>&) override {}
+  bool canSaveState() const override { return true; }
+  std::unique_ptr<SlaveState> saveState() override {
+    clock_ += 50;
+    spent += 50e-9;
+    return std::make_unique<SlaveState>();
+  }
+  void restoreState(const SlaveState&) override {}
+  std::vector<std::uint8_t> serializeState(const SlaveState&) override { return {}; }
+  std::unique_ptr<SlaveState> deserializeState(const std::vector<std::uint8_t>&) override { return nullptr; }
+  double spent = 0;  // s, doStep and saves
+
+ private:
+  std::int64_t& clock_;
+  std::function<std::int64_t(int)> busy_;
+  int k_ = 0;
+  std::string name_ = "spinner";
+  std::vector<VariableDescription> vars_;
+};
+
+// The per-component wall time is sampled for cheap calls (a clock read pair in ~1 of up to 64
+// calls): on a fake clock its estimate must match the time spent, also when the cost alternates
+// from step to step or peaks every 8th step (a sample in phase with the pattern would see only
+// one kind: off by a factor 2 to 10) and state saves come between the steps; expensive calls are
+// all timed (the 50 ns saves beside them are sampled).
+TEST(WallTime, SampledEstimateMatchesTheTimeSpentInDoStep) {
+  struct Case {
+    const char* what;
+    std::function<std::int64_t(int)> busy;
+    double tolerance;
+  };
+  for (const auto& c : std::vector<Case>{{"alternating 0.2 / 1.5 us", [](int k) { return k % 2 ? 1500 : 200; }, 0.06},
+                                         {"every 8th 1.6 us, else 0.1 us", [](int k) { return k % 8 == 0 ? 1600 : 100; }, 0.12},
+                                         {"30 us", [](int) { return 30000; }, 1e-4}}) {
+    std::int64_t clock = 0;
+    Spinner a(clock, c.busy);
+    System sys({&a}, {});
+    CouplingSettings cs;  // retryDiscard: the state is saved before every step
+    CouplingEngine engine(sys, cs);
+    engine.setClock([&] { return clock; });
+    sys.initialize({}, 0, std::nullopt);
+    engine.start(0);
+    const Ticks h = 1'000'000;
+    const int n = 200000;  // ~3000 samples per timer: the estimate scatters by 1.4 % / 3.1 % (1 sigma)
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(engine.step(i * h, h), StepOutcome::ok);
+      engine.commit((i + 1) * h);
+    }
+    const double estimate = engine.stats().slaveSeconds[0];
+    std::printf("%s, %d steps: time in doStep and saves %.6g s, sampled estimate %.6g s, ratio %.4f\n", c.what, n, a.spent, estimate,
+                estimate / a.spent);
+    EXPECT_NEAR(estimate / a.spent, 1.0, c.tolerance) << c.what;
+  }
 }

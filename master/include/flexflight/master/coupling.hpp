@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -184,6 +185,8 @@ class CouplingEngine {
   int lastIterations() const { return lastIterations_; }
 
   const CouplingStats& stats() const { return stats_; }
+  // The clock of the per-component wall times, in ns (default: steady_clock; tests set a fake).
+  void setClock(std::function<std::int64_t()> now) { now_ = std::move(now); }
   // The engine's state (extrapolation samples, IQN-ILS history, statistics) for checkpoints.
   std::vector<std::uint8_t> saveState() const;
   void loadState(const std::vector<std::uint8_t>& bytes);
@@ -212,11 +215,13 @@ class CouplingEngine {
     std::vector<std::size_t> links;
   };
   // Wall time per slave without two clock reads per call (a read costs ~20 ns here, as much as a
-  // cheap FMU's whole doStep): one call in `stride` is timed and counted `stride` times; the
-  // stride doubles (up to 256) while timed calls take < 2 us and drops to 1 above 20 us, so
-  // expensive calls are all timed and cheap ones cost < 1 % in clock reads.
+  // cheap FMU's whole doStep): about one call in `stride` is timed and counted for the calls
+  // since the last timed one. The stride doubles (up to 64) while timed calls take < 2 us and
+  // drops to 1 above 20 us, so expensive calls are all timed and cheap ones cost ~1 ns in clock
+  // reads. The gaps are random (1 .. 2 stride - 1, a fixed-seed generator) so that a cost that
+  // alternates step by step is not sampled in phase; doStep and state calls have a timer each.
   struct CallTimer {
-    std::uint32_t stride = 1, countdown = 1;
+    std::uint32_t stride = 1, countdown = 1, weight = 1, random = 0x9e3779b9u;
   };
   class Timed;
   struct Group {
@@ -246,7 +251,8 @@ class CouplingEngine {
   std::vector<std::vector<std::size_t>> linksInto_;  // per slave
   std::vector<std::vector<SourceBatch>> sourcesInto_;  // per slave: the sources of linksInto_
   std::vector<SourceBatch> allSources_;               // the sources of every link
-  std::vector<CallTimer> timers_;                     // per slave
+  std::vector<CallTimer> stepTimers_, stateTimers_;   // per slave
+  std::function<std::int64_t()> now_;
   // scratch of setInputs and readSources (no allocation per step)
   std::vector<unsigned> vrs_, dvrs_;
   std::vector<double> vals_, dvals_, tau_, u_, got_;
