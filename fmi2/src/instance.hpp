@@ -139,13 +139,20 @@ template <class Msg>
   return fmi2Error;
 }
 
+// The variable table by value reference. Of aliases (same vr) the one that can be set (input,
+// parameter) is kept: its causality and variability decide what fmi2Set* accepts, whatever the
+// table order. Value references are dense in the generated tables (generate_variables.py).
 inline std::vector<const ff::VariableInfo*> indexByVr() {
   const ff::ModelInfo& info = ff::modelInfo();
+  auto settable = [](const ff::VariableInfo* v) {
+    return v->causality == ff::Causality::input || v->causality == ff::Causality::parameter;
+  };
   std::vector<const ff::VariableInfo*> byVr;
   for (std::size_t i = 0; i < info.nVariables; ++i) {
-    const unsigned vr = info.variables[i].vr;
+    const std::size_t vr = info.variables[i].vr;
     if (vr >= byVr.size()) byVr.resize(vr + 1, nullptr);
-    byVr[vr] = &info.variables[i];
+    const ff::VariableInfo*& slot = byVr[vr];
+    if (!slot || (!settable(slot) && settable(&info.variables[i]))) slot = &info.variables[i];
   }
   return byVr;
 }

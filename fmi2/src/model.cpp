@@ -14,11 +14,11 @@ void Model::bindAny(unsigned vr, Type type, void* ptr) {
   if (!var)
     throw Error("model binds value reference " + std::to_string(vr) + " as " + toString(type) +
                 ", but the model description declares no such variable");
-  if (bindings_.size() <= vr) bindings_.resize(vr + 1);
+  if (bindings_.size() <= vr) bindings_.resize(static_cast<std::size_t>(vr) + 1);
   if (bindings_[vr].ptr && bindings_[vr].type == type)
     throw Error(std::string("variable '") + var->name + "' is bound twice");
   bindings_[vr] = Binding{type, ptr};
-  if (inputDerivative_.size() <= vr) inputDerivative_.resize(vr + 1, 0.0);
+  if (inputDerivative_.size() <= vr) inputDerivative_.resize(static_cast<std::size_t>(vr) + 1, 0.0);
 }
 
 void Model::bind(unsigned vr, double* storage) {

@@ -52,6 +52,9 @@ def main():
     for sv in root.findall("ModelVariables/ScalarVariable"):
         name = sv.get("name")
         vr = int(sv.get("valueReference"))
+        if not 0 <= vr < 1 << 20:
+            # The framework indexes its tables by value reference: keep them dense.
+            sys.exit(f"{xml_path}: variable '{name}': valueReference {vr} is not in 0 .. 2^20 - 1 (number them densely)")
         typ = next(c for c in sv if c.tag in TYPES)
         t = "Integer" if typ.tag == "Enumeration" else typ.tag
         caus = sv.get("causality", "local")

@@ -36,13 +36,15 @@ char* putReal(char* p, double v) { return std::to_chars(p, p + kRealChars + 1, v
 
 // The exact decimal of t ns in seconds ("0.001", "12", "-0.5"): it reads back to toSeconds(t)
 // (both correctly rounded) and costs an integer conversion instead of a double's.
-char* putTime(char* p, Ticks t) {
-  if (t < 0) {
+char* putTime(char* p, Ticks ticks) {
+  std::uint64_t t = static_cast<std::uint64_t>(ticks);
+  if (ticks < 0) {
     *p++ = '-';
-    t = -t;
+    t = 0 - t;  // also for INT64_MIN
   }
-  p = std::to_chars(p, p + 20, t / kTicksPerSecond).ptr;
-  Ticks ns = t % kTicksPerSecond;
+  constexpr auto perSecond = static_cast<std::uint64_t>(kTicksPerSecond);
+  p = std::to_chars(p, p + 20, t / perSecond).ptr;
+  std::uint64_t ns = t % perSecond;
   if (ns != 0) {
     char f[9];
     for (int d = 8; d >= 0; --d, ns /= 10) f[d] = static_cast<char>('0' + ns % 10);
@@ -176,18 +178,23 @@ void ResultWriter::open(int flags) {
   if (fd_ < 0)
     throw Error(file_.string() + ": cannot open for writing (" + std::strerror(errno) +
                 "; does the directory exist and is it writable?)");
-  lastSubmit_ = coarseNow();
+  lastSubmit_ = lastClock_ = coarseNow();
 }
 
 ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, ResultFormat format)
     : file_(file), format_(format), columns_(std::move(columns)) {
   prepare();
   open(O_CREAT | O_TRUNC);
-  const std::string h = makeHeader();
-  headerBytes_ = format_ == ResultFormat::npy ? h.size() : 0;
-  if (!writeAll(h.data(), h.size())) throw Error(file_.string() + ": write failed (" + std::strerror(errno) + "; disk full?)");
-  fileBytes_ = h.size();
-  startWriter();
+  try {
+    const std::string h = makeHeader();
+    headerBytes_ = format_ == ResultFormat::npy ? h.size() : 0;
+    if (!writeAll(h.data(), h.size())) throw Error(file_.string() + ": write failed (" + std::strerror(errno) + "; disk full?)");
+    fileBytes_ = h.size();
+    startWriter();
+  } catch (...) {
+    ::close(fd_);  // no destructor runs for a half-built object
+    throw;
+  }
 }
 
 ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<OutputColumn> columns, ResultFormat format,
@@ -219,17 +226,22 @@ ResultWriter::ResultWriter(const std::filesystem::path& file, std::vector<Output
   if (ec) throw Error(file.string() + ": cannot truncate to the checkpoint's length: " + ec.message());
   // Not O_APPEND: pwrite of the .npy row count must land in the header (Linux appends otherwise).
   open(0);
-  if (::lseek(fd_, 0, SEEK_END) < 0) throw Error(file.string() + ": cannot seek to its end (" + std::strerror(errno) + ")");
-  fileBytes_ = bytes;
-  fileRows_ = rows;
-  if (format_ == ResultFormat::npy) writeRowCount(rows);
-  startWriter();
+  try {
+    if (::lseek(fd_, 0, SEEK_END) < 0) throw Error(file.string() + ": cannot seek to its end (" + std::strerror(errno) + ")");
+    fileBytes_ = bytes;
+    fileRows_ = rows;
+    if (format_ == ResultFormat::npy) writeRowCount(rows);
+    startWriter();
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
 }
 
 ResultWriter::~ResultWriter() {
   try {
     flush();
-  } catch (const Error&) {
+  } catch (...) {
     // Reported by the explicit flush() of the run; a destructor must not throw.
   }
   if (writer_.joinable()) {
@@ -327,13 +339,19 @@ void ResultWriter::startWriter() {
 }
 
 void ResultWriter::writeChunk(const Chunk& c) {
+  if (failed_.load()) return;  // the file ends at the last good row; nothing is appended after a gap
   const std::size_t n = encode(c, out_.get());
   if (!writeAll(out_.get(), n)) {
     const int err = errno;
+    // A partial chunk would leave half a CSV line, or .npy records shifted against the header
+    // count: cut the file back to its last complete row.
+    failed_.store(true);
+    (void)!::ftruncate(fd_, static_cast<off_t>(fileBytes_.load()));
+    ::lseek(fd_, 0, SEEK_END);
     std::lock_guard<std::mutex> lock(mutex_);
     if (writeError_.empty())
-      writeError_ = file_.string() + ": write failed (" + std::strerror(err) + "; disk full?): " + std::to_string(c.rows.load()) +
-                    " rows lost";
+      writeError_ = file_.string() + ": write failed (" + std::strerror(err) + "; disk full?): the file holds the first " +
+                    std::to_string(fileRows_.load()) + " rows; later rows are not written";
     return;
   }
   fileBytes_ += n;
@@ -412,7 +430,7 @@ void ResultWriter::flush() {
 }
 
 void ResultWriter::flushAfterCrash() noexcept {
-  if (fd_ < 0) return;
+  if (fd_ < 0 || failed_.load()) return;
   // The writer thread runs on while this (crashed) thread handles the signal: let it finish the
   // chunk it has (at most ~5 s), then write the rest from here.
   for (int k = 0; k < 5000 && pending_.load() >= 0; ++k) {
@@ -484,7 +502,7 @@ void ResultWriter::readGroups(System& system) {
 
 void ResultWriter::writeRaw(Ticks t) {
   // Room for the raw row in the chunk and for its encoding in the output buffer.
-  std::size_t bound = rowBound_;
+  std::size_t bound = format_ == ResultFormat::npy ? recordBytes_ : rowBound_;
   if (hasStrings_)
     for (std::size_t k = 0; k < columns_.size(); ++k)
       if (columns_[k].type == VarType::String) bound += 2 * lastStrings_[k].size();
@@ -508,15 +526,22 @@ void ResultWriter::writeRaw(Ticks t) {
   } else {
     writeCells(*c, r);
   }
-  c->encodedBound += bound;  // The row is complete before the handler (or the writer) can count it.
+  c->encodedBound += bound;
+  // The row is complete before the handler (or the writer) can count it.
   std::atomic_signal_fence(std::memory_order_seq_cst);
   c->used.store(used + rawBytes_, std::memory_order_relaxed);
   c->rows.store(c->rows.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   ++rows_;
-  // The clock every 64 rows: a row can cost less than reading it.
-  if ((rows_ & 63) == 0 && secondsBetween(lastSubmit_, coarseNow()) >= kFlushSeconds) {
-    submit();
-    rethrowWriteError();
+  // The clock every 64 rows while rows come fast (a row can cost less than reading it), every
+  // row once 64 rows took more than a few ms (slow steps: the kFlushSeconds promise holds).
+  if (--untilClock_ == 0) {
+    const timespec now = coarseNow();
+    untilClock_ = secondsBetween(lastClock_, now) > 0.01 ? 1 : 64;
+    lastClock_ = now;
+    if (secondsBetween(lastSubmit_, now) >= kFlushSeconds) {
+      submit();
+      rethrowWriteError();
+    }
   }
 }
 

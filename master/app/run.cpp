@@ -1,6 +1,7 @@
 // `flexflight run`: scenario -> FMUs -> validated system -> time loop -> CSV, summary, plot.
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 
 #include <unistd.h>
@@ -132,6 +133,7 @@ struct CrashInfo {
   std::vector<std::string> names;
   std::string csv;
   ResultWriter* writer = nullptr;  // its buffered rows are written out by the handler
+  pid_t loopThread = 0;            // the time loop's thread (gettid): the only one that may flush
 };
 std::atomic<const CrashInfo*> gCrashInfo{nullptr};
 
@@ -148,6 +150,16 @@ void writeStr(const char* s) {
 void crashHandler(int sig) {
   const CrashInfo* info = gCrashInfo.load();
   const char* what = sig == SIGSEGV ? "SIGSEGV" : sig == SIGBUS ? "SIGBUS" : sig == SIGFPE ? "SIGFPE" : sig == SIGILL ? "SIGILL" : "SIGABRT";
+  // A crash on another thread (an FMU's worker, the result writer) says so; only the time loop's
+  // own thread may write out its rows (it is the one not appending them now).
+  if (info && static_cast<pid_t>(::syscall(SYS_gettid)) != info->loopThread) {
+    writeStr("\nerror: flexflight crashed (");
+    writeStr(what);
+    writeStr(") in a thread other than the time loop (an FMU's own thread?); rows still buffered are lost, those written are in ");
+    writeStr(info->csv.c_str());
+    writeStr("\n");
+    ::_exit(1);
+  }
   if (info) {
     if (info->writer) info->writer->flushAfterCrash();
     const int slave = info->watch.slave.load();
@@ -357,6 +369,9 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     std::error_code ec;
     fs::create_directories(opt.outDir, ec);
     if (ec) throw Error(opt.outDir.string() + ": cannot create the output directory: " + ec.message());
+    // A file size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported like a full
+    // disk, instead of killing the run with SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
     const fs::path csvPath = opt.outDir / (std::string("results") + extension(opt.format));
     std::unique_ptr<ResultWriter> csvp =
         checkpoint ? std::make_unique<ResultWriter>(csvPath, columns, opt.format, checkpoint->csvBytes, checkpoint->csvRows)
@@ -439,6 +454,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     CrashInfo crash;
     crash.csv = csvPath.string();
     crash.writer = &csv;
+    crash.loopThread = static_cast<pid_t>(::syscall(SYS_gettid));
     for (auto& s : slaves) crash.names.push_back(s->name());
     system.setCallWatch(&crash.watch);
     SimulationResult r;
@@ -507,7 +523,10 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
 
     if (!r.ok) {
       err << "error: " << r.error << "\n";
-      err << "the results computed up to t = " << seconds(toSeconds(r.tEnd)) << " are in " << csvPath.string() << "\n";
+      if (csv.writeFailed())
+        err << csvPath.string() << " holds the first " << csv.rowsInFile() << " rows (the results computed before the write failed)\n";
+      else
+        err << "the results computed up to t = " << seconds(toSeconds(r.tEnd)) << " are in " << csvPath.string() << "\n";
       return 1;
     }
     if (opt.plot) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -457,3 +458,57 @@ TEST(Npy, StringOutputOfARunIsRefusedWithExitOne) {
   fs::remove_all(dir);
 }
 #endif
+
+// A write that fails in the middle of a run (a full disk; here a file size limit, RLIMIT_FSIZE:
+// write(2) fails with EFBIG once the file would pass it) ends the run with exit 1 and a message
+// naming the file, and leaves a file that ends at its last complete row: no half CSV line, no
+// .npy records shifted against the header's count, no gap in the rows.
+TEST(ResultFile, FailedWriteLeavesTheRowsBeforeItIntact) {
+  const fs::path dir = fftest::tempDir("ff_efbig");
+  // 60001 rows (a row every step) of 5 columns: .npy 40 B a row, 1 MiB chunks of ~26000 rows.
+  const fs::path ssd = fftest::writeRigidScenario(dir, kFmus, fftest::heavy(4),
+                                                  {{"algorithm", "implicit"}, {"acceleration", "iqn-ils"}, {"extrapolation", "linear"}}, 60.0, 0.001);
+  for (const char* format : {"npy", "csv"}) {
+    const fs::path out = dir / format;
+    const rlim_t limit = std::string(format) == "npy" ? 1'600'000 : 2'500'000;  // past the first chunk, short of the second
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const rlimit rl{limit, limit};
+      setrlimit(RLIMIT_FSIZE, &rl);
+      const int fd = ::open((dir / (std::string(format) + ".log")).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      const std::string bin = FLEXFLIGHT_BINARY;
+      execl(bin.c_str(), bin.c_str(), "run", ssd.c_str(), "--out", out.c_str(), "--format", format, "--no-plot", "--quiet", nullptr);
+      _exit(127);
+    }
+    bool signaled = false;
+    const int rc = waitExit(pid, &signaled);
+    const std::string log = slurp(dir / (std::string(format) + ".log"));
+    EXPECT_FALSE(signaled) << format << ": killed by a signal (SIGXFSZ not ignored?)\n" << log;
+    EXPECT_EQ(rc, 1) << format << "\n" << log;
+    EXPECT_NE(log.find("write failed"), std::string::npos) << log;
+    EXPECT_NE(log.find((out / (std::string("results.") + format)).string()), std::string::npos) << log;
+    const fs::path file = out / (std::string("results.") + format);
+    const std::string bytes = slurp(file);
+    ASSERT_LE(bytes.size(), limit);
+    if (std::string(format) == "npy") {
+      const NpyLayout l = npyLayout(file);
+      ASSERT_GT(l.headerBytes, 0u);
+      EXPECT_EQ(bytes.size(), l.headerBytes + static_cast<std::size_t>(l.shapeRows) * 40) << "records shifted or partial";
+      EXPECT_GT(l.shapeRows, 10000) << "the first chunk should be in the file";
+    } else {
+      ASSERT_FALSE(bytes.empty());
+      EXPECT_EQ(bytes.back(), '\n') << "a half line is left at the end";
+    }
+    const ResultTable t = readResultTable(file);
+    ASSERT_GT(t.rows.size(), 10000u) << format;
+    EXPECT_LT(t.rows.size(), 60001u) << format;
+    for (std::size_t k = 0; k < t.rows.size(); ++k)
+      ASSERT_EQ(t.rows[k][0], toSeconds(static_cast<Ticks>(k) * 1'000'000)) << format << ": row " << k << " out of sequence";
+    std::printf("%s with a %llu-byte file limit: exit %d, %zu complete rows kept (%zu bytes); %s", format,
+                static_cast<unsigned long long>(limit), rc, t.rows.size(), bytes.size(), log.substr(log.find("error:")).c_str());
+  }
+  fs::remove_all(dir);
+}

@@ -74,6 +74,8 @@ class ResultWriter {
   ResultFormat format() const { return format_; }
   std::size_t rows() const { return rows_; }  // rows written so far (some may still be in a chunk)
   std::uint64_t bytes() const { return fileBytes_.load(); }  // file length (exact after flush())
+  std::uint64_t rowsInFile() const { return fileRows_.load(); }
+  bool writeFailed() const { return failed_.load(); }  // then the file ends at rowsInFile() rows
   const std::filesystem::path& file() const { return file_; }
 
  private:
@@ -135,7 +137,9 @@ class ResultWriter {
   bool stop_ = false;                 // guarded by mutex_
   std::string writeError_;            // guarded by mutex_
   std::atomic<std::uint64_t> fileBytes_{0}, fileRows_{0};
-  timespec lastSubmit_{};
+  std::atomic<bool> failed_{false};   // a write failed: the file was cut back, nothing more is written
+  timespec lastSubmit_{}, lastClock_{};
+  std::uint32_t untilClock_ = 64;     // rows until the next clock read
   std::size_t rows_ = 0;
 };
 
