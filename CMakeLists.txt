@@ -25,6 +25,7 @@ if(FLEXFLIGHT_BUILD_TESTS)
   enable_testing()
 endif()
 
+add_subdirectory(common)
 add_subdirectory(fmi2)
 add_subdirectory(fmu_flight)
 add_subdirectory(fmu_structure)

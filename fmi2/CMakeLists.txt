@@ -4,6 +4,7 @@
 # same archive defines.
 add_library(flexflight_fmi2 INTERFACE)
 target_include_directories(flexflight_fmi2 INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flexflight_fmi2 INTERFACE flexflight_common)
 add_library(flexflight_fmi2_objects OBJECT src/fmi2_functions.cpp src/fmu_state.cpp src/model.cpp)
 target_link_libraries(flexflight_fmi2_objects PRIVATE flexflight_fmi2)
 set_target_properties(flexflight_fmi2_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -2,3 +2,4 @@
 add_library(flexflight_algorithms STATIC system.cpp algorithms.cpp results.cpp simulate.cpp coupling.cpp checkpoint.cpp)
 target_include_directories(flexflight_algorithms PUBLIC ${PROJECT_SOURCE_DIR}/master/include)
 target_link_libraries(flexflight_algorithms PUBLIC Threads::Threads)
+target_link_libraries(flexflight_algorithms PUBLIC flexflight_common)

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "flexflight/master/coupling.hpp"
+#include "flexflight/byte_stream.hpp"
 #include "flexflight/master/error.hpp"
 
 namespace fs = std::filesystem;
@@ -35,12 +36,12 @@ void writeAll(int fd, const std::uint8_t* p, std::size_t n, const fs::path& file
 }  // namespace
 
 void writeCheckpoint(const fs::path& file, const Checkpoint& c) {
-  ByteWriter w;
+  flexflight::ByteWriter w;
   for (char ch : kMagic) w.put(ch);
   w.put<std::uint64_t>(c.run.size());
   for (const auto& [k, v] : c.run) {
-    w.putString(k);
-    w.putString(v);
+    w.put(k);
+    w.put(v);
   }
   w.put(c.t);
   w.put(c.h);
@@ -48,16 +49,16 @@ void writeCheckpoint(const fs::path& file, const Checkpoint& c) {
   w.put(c.csvBytes);
   w.put(c.csvRows);
   w.put(c.wallSeconds);
-  w.putBytes(c.engine);
+  w.put(c.engine);
   w.put<std::uint64_t>(c.slaves.size());
   for (const auto& [name, bytes] : c.slaves) {
-    w.putString(name);
-    w.putBytes(bytes);
+    w.put(name);
+    w.put(bytes);
   }
   const fs::path tmp = file.string() + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(tmp.string() + ": cannot create the checkpoint: " + std::strerror(errno));
-  writeAll(fd, w.bytes.data(), w.bytes.size(), tmp);
+  writeAll(fd, w.bytes().data(), w.bytes().size(), tmp);
   if (::fsync(fd) != 0) {
     const std::string why = std::strerror(errno);
     ::close(fd);
@@ -79,7 +80,7 @@ Checkpoint readCheckpoint(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": no checkpoint here (was the run started with checkpoints on: --checkpoint-steps N or --checkpoint-seconds T?)");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ByteReader r(bytes.data(), bytes.size(), file.string());
+  flexflight::ByteReader<Error> r(bytes.data(), bytes.size(), file.string());
   for (char ch : kMagic)
     if (r.get<char>() != ch) throw Error(file.string() + ": not a FlexFlight checkpoint (wrong magic number)");
   Checkpoint c;
@@ -94,11 +95,11 @@ Checkpoint readCheckpoint(const fs::path& file) {
   c.csvBytes = r.get<std::uint64_t>();
   c.csvRows = r.get<std::uint64_t>();
   c.wallSeconds = r.get<double>();
-  c.engine = r.getBytes();
+  c.engine = r.getVector<std::uint8_t>();
   const auto ns = r.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < ns; ++k) {
     std::string name = r.getString();
-    c.slaves.emplace_back(std::move(name), r.getBytes());
+    c.slaves.emplace_back(std::move(name), r.getVector<std::uint8_t>());
   }
   if (!r.atEnd()) throw Error(file.string() + ": trailing bytes after the checkpoint");
   return c;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "flexflight/byte_stream.hpp"
+
 namespace flexflight::master {
 namespace {
 
@@ -676,7 +678,7 @@ std::string CouplingEngine::nonConvergenceReport(Ticks t, Ticks h, int iteration
 }
 
 std::vector<std::uint8_t> CouplingEngine::saveState() const {
-  ByteWriter w;
+  flexflight::ByteWriter w;
   w.put<std::uint32_t>(0x46464345u);  // "FFCE"
   w.put<std::uint64_t>(links_.size());
   for (const auto& l : links_) {
@@ -690,8 +692,8 @@ std::vector<std::uint8_t> CouplingEngine::saveState() const {
   for (const auto& [v, wc] : pastWindows_) {
     w.put<std::uint64_t>(v.size());
     for (std::size_t c = 0; c < v.size(); ++c) {
-      w.putVector(v[c]);
-      w.putVector(wc[c]);
+      w.put(v[c]);
+      w.put(wc[c]);
     }
   }
   w.put(stats_.steps);
@@ -701,13 +703,13 @@ std::vector<std::uint8_t> CouplingEngine::saveState() const {
   w.put(stats_.nonConverged);
   w.put(stats_.overTolerance);
   w.put(stats_.worstResidual);
-  w.putVector(stats_.slaveSeconds);
-  w.putVector(stats_.iterationHistogram);
-  return std::move(w.bytes);
+  w.put(stats_.slaveSeconds);
+  w.put(stats_.iterationHistogram);
+  return std::move(w.bytes());
 }
 
 void CouplingEngine::loadState(const std::vector<std::uint8_t>& bytes) {
-  ByteReader r(bytes.data(), bytes.size(), "coupling engine state in the checkpoint");
+  flexflight::ByteReader<Error> r(bytes.data(), bytes.size(), "coupling engine state in the checkpoint");
   if (r.get<std::uint32_t>() != 0x46464345u) throw Error("checkpoint: coupling engine state has a wrong magic number");
   if (r.get<std::uint64_t>() != links_.size())
     throw Error("checkpoint: the scenario's connections changed since the checkpoint was written");

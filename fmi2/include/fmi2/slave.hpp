@@ -20,6 +20,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "flexflight/byte_stream.hpp"
+
 namespace flexflight::fmi2 {
 
 enum class Type { Real, Integer, Boolean, String };
@@ -59,76 +61,13 @@ struct Discard : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Byte stream for FMU-state snapshots. Trivially copyable values are stored raw: snapshots
-// are for the same binary on the same platform, as the standard allows.
-class StateWriter {
+// Byte streams for FMU-state snapshots (flexflight/byte_stream.hpp): trivially copyable values
+// raw, vectors and strings with their count; snapshots are for the same binary on the same
+// platform, as the standard allows. A truncated snapshot throws Error.
+using StateWriter = flexflight::ByteWriter;
+class StateReader : public flexflight::ByteReader<Error> {
  public:
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>, "put() takes trivially copyable values");
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
-  }
-  template <class T>
-  void put(const std::vector<T>& v) {
-    put<std::uint64_t>(v.size());
-    const auto* p = reinterpret_cast<const std::uint8_t*>(v.data());
-    bytes_.insert(bytes_.end(), p, p + v.size() * sizeof(T));
-  }
-  void put(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
-  }
-  void putBytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    bytes_.insert(bytes_.end(), p, p + n);
-  }
-  const std::vector<std::uint8_t>& bytes() const { return bytes_; }
-  std::vector<std::uint8_t>& bytes() { return bytes_; }
-
- private:
-  std::vector<std::uint8_t> bytes_;
-};
-
-class StateReader {
- public:
-  StateReader(const std::uint8_t* data, std::size_t size) : p_(data), end_(data + size) {}
-  template <class T>
-  void get(T& v) {
-    static_assert(std::is_trivially_copyable_v<T>, "get() takes trivially copyable values");
-    need(sizeof(T));
-    std::memcpy(&v, p_, sizeof(T));
-    p_ += sizeof(T);
-  }
-  template <class T>
-  void get(std::vector<T>& v) {
-    std::uint64_t n = 0;
-    get(n);
-    need(n * sizeof(T));
-    v.resize(n);
-    std::memcpy(v.data(), p_, n * sizeof(T));
-    p_ += n * sizeof(T);
-  }
-  void get(std::string& s) {
-    std::uint64_t n = 0;
-    get(n);
-    need(n);
-    s.assign(reinterpret_cast<const char*>(p_), n);
-    p_ += n;
-  }
-  void getBytes(void* data, std::size_t n) {
-    need(n);
-    std::memcpy(data, p_, n);
-    p_ += n;
-  }
-  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
-
- private:
-  void need(std::size_t n) const {
-    if (static_cast<std::size_t>(end_ - p_) < n) throw Error("FMU state is truncated or corrupt");
-  }
-  const std::uint8_t* p_;
-  const std::uint8_t* end_;
+  StateReader(const std::uint8_t* data, std::size_t size) : ByteReader(data, size, "FMU state") {}
 };
 
 // What a model is given at instantiation.
