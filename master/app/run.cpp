@@ -224,6 +224,14 @@ class CrashGuard {
   std::array<struct sigaction, 5> old_{};
 };
 
+// CLOCK_MONOTONIC_COARSE: a few ns to read, ~4 ms resolution (enough for a progress line that
+// updates 4 times a second and for checkpoints every T s).
+std::chrono::nanoseconds coarseNow() {
+  timespec t{};
+  ::clock_gettime(CLOCK_MONOTONIC_COARSE, &t);
+  return std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec);
+}
+
 std::string durationStr(double s) {
   char b[32];
   if (s < 100) std::snprintf(b, sizeof b, "%.1f s", s);
@@ -386,16 +394,18 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     if (checkpoint) out << "resuming from " << checkpointPath.string() << " at t = " << seconds(toSeconds(checkpoint->t)) << "\n";
 
     // Progress line and checkpoints, after every accepted step.
-    const auto wall0 = std::chrono::steady_clock::now();
+    const auto wall0 = coarseNow();
+    const auto wallPrecise0 = std::chrono::steady_clock::now();
     const double wallBefore = checkpoint ? checkpoint->wallSeconds : 0.0;
     auto lastProgress = wall0, lastCheckpoint = wall0;
     std::uint64_t stepsAtStart = checkpoint ? checkpoint->steps : 0, lastCheckpointSteps = stepsAtStart;
     Ticks tAtStart = checkpoint ? checkpoint->t : ss.start;
     bool progressShown = false;
-    // The clock only when something uses it (a clock read per step is a measurable share of a cheap step).
+    // The coarse clock, and only when something uses it: a precise read per step (~20 ns) is a
+    // measurable share of a cheap FMU's step.
     const bool needClock = opt.progress || (checkpoints && cs.checkpointSeconds > 0);
     auto afterStep = [&](const StepPoint& p) {
-      const auto now = needClock ? std::chrono::steady_clock::now() : wall0;
+      const auto now = needClock ? coarseNow() : wall0;
       if (opt.progress && (now - lastProgress > std::chrono::milliseconds(250) || p.t == ss.stop)) {
         lastProgress = now;
         const double wall = std::chrono::duration<double>(now - wall0).count();
@@ -422,7 +432,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
       csv.flush();  // the file must hold csvBytes before the checkpoint says so
       c.csvBytes = csv.bytes();
       c.csvRows = csv.rows();
-      c.wallSeconds = wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      c.wallSeconds = wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallPrecise0).count();
       c.engine = engine.saveState();
       for (auto& s : slaves) {
         auto state = s->saveState();
