@@ -156,13 +156,6 @@ void System::terminate() {
   }
 }
 
-void System::doStep(std::size_t i, Ticks t, Ticks h) {
-  Slave& s = *slaves_[i];
-  if (tryDoStep(i, t, h) == StepOutcome::discard)
-    throw Error("component '" + s.name() + "' at t = " + timeStr(t) + ": fmi2DoStep(h = " + timeStr(h) +
-                ") returned fmi2Discard (the FMU cannot complete this step; try a smaller --step)");
-}
-
 StepOutcome System::tryDoStep(std::size_t i, Ticks t, Ticks h) {
   Slave& s = *slaves_[i];
   StepOutcome r;

@@ -1,5 +1,5 @@
-// The coupling algorithms on in-process slaves (no FMI): exact data flow of Gauss-Seidel vs
-// Jacobi, exact tick-based time instants, output-interval rows, and error context.
+// The explicit coupling schemes of the engine on in-process slaves (no FMI): exact data flow of
+// Gauss-Seidel vs Jacobi, exact tick-based time instants, output-interval rows, and error context.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "flexflight/master/algorithm.hpp"
+#include "flexflight/master/coupling.hpp"
 #include "flexflight/master/results.hpp"
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/run.hpp"
@@ -78,6 +79,18 @@ struct Pair {
   System system{{&a, &b}, {{1, 0, 1, 0, VarType::Real, "b.y -> a.u"}, {0, 1, 1, 0, VarType::Real, "a.y -> b.u"}}};
 };
 
+CouplingSettings scheme(Scheme s) {
+  CouplingSettings c;
+  c.scheme = s;
+  return c;
+}
+
+// One accepted explicit step of the engine.
+void step(CouplingEngine& e, Ticks t, Ticks h) {
+  ASSERT_EQ(e.step(t, h), StepOutcome::ok);
+  e.commit(t + h);
+}
+
 fs::path tempDir() {
   std::string t = (fs::temp_directory_path() / "ff_alg_XXXXXX").string();
   if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
@@ -90,10 +103,12 @@ TEST(Algorithms, GaussSeidelUsesNewestOutputsOfEarlierSlaves) {
   // a1 = a0 + h b0, then b1 = b0 + h a1 (b sees a's new output; Jacobi would use a0).
   Pair gs;
   gs.system.initialize({}, 0, toTicks(1.0, "stop"));
-  GaussSeidel().step(gs.system, 0, toTicks(0.1, "h"));
+  CouplingEngine e(gs.system, scheme(Scheme::gaussSeidel));
+  e.start(0);
+  step(e, 0, toTicks(0.1, "h"));
   EXPECT_DOUBLE_EQ(gs.a.y(), 1.0 + 0.1 * 0.0);
   EXPECT_DOUBLE_EQ(gs.b.y(), 0.0 + 0.1 * 1.0);  // b took a's new output (1.0)
-  GaussSeidel().step(gs.system, toTicks(0.1, "t"), toTicks(0.1, "h"));
+  step(e, toTicks(0.1, "t"), toTicks(0.1, "h"));
   EXPECT_DOUBLE_EQ(gs.a.y(), 1.0 + 0.1 * 0.1);
   EXPECT_DOUBLE_EQ(gs.b.y(), 0.1 + 0.1 * 1.01);
 }
@@ -102,10 +117,12 @@ TEST(Algorithms, JacobiUsesOutputsFromTn) {
   Pair j;
   j.a.setReal({1}, {2.0});  // a(0) = 2 so that a_new != a_old in the first step
   j.system.initialize({}, 0, toTicks(1.0, "stop"));
-  Jacobi().step(j.system, 0, toTicks(0.1, "h"));  // u_a = b0 = 0, u_b = a0 = 2
+  CouplingEngine e(j.system, scheme(Scheme::jacobi));
+  e.start(0);
+  step(e, 0, toTicks(0.1, "h"));  // u_a = b0 = 0, u_b = a0 = 2
   EXPECT_DOUBLE_EQ(j.a.y(), 2.0);
   EXPECT_DOUBLE_EQ(j.b.y(), 0.2);
-  Jacobi().step(j.system, toTicks(0.1, "t"), toTicks(0.1, "h"));  // u_a = 0.2, u_b = 2
+  step(e, toTicks(0.1, "t"), toTicks(0.1, "h"));  // u_a = 0.2, u_b = 2
   EXPECT_DOUBLE_EQ(j.a.y(), 2.02);
   EXPECT_DOUBLE_EQ(j.b.y(), 0.4);
 }
@@ -119,7 +136,7 @@ TEST(Algorithms, TicksGiveExactInstantsAndOutputInterval) {
   s.stop = toTicks(10.0, "stop");
   s.step = toTicks(0.1, "h");  // 0.1 is not exact in binary; summing it 100 times gives 9.99999999999998
   s.outputInterval = toTicks(0.5, "dt_out");
-  GaussSeidel gs;
+  CouplingEngine gs(p.system, scheme(Scheme::gaussSeidel));
   const auto r = simulate(p.system, gs, {}, s, csv);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.steps, 100u);
@@ -142,7 +159,7 @@ TEST(Algorithms, LastStepIsShortenedToTheStopTime) {
   SimulationSettings s;
   s.stop = toTicks(0.25, "stop");
   s.step = toTicks(0.1, "h");
-  Jacobi j;
+  CouplingEngine j(p.system, scheme(Scheme::jacobi));
   const auto r = simulate(p.system, j, {}, s, csv);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.steps, 3u);
@@ -160,7 +177,7 @@ TEST(Algorithms, ErrorStopsTheRunKeepsRowsAndNamesTheComponent) {
   SimulationSettings s;
   s.stop = toTicks(1.0, "stop");
   s.step = toTicks(0.1, "h");
-  GaussSeidel gs;
+  CouplingEngine gs(p.system, scheme(Scheme::gaussSeidel));
   const auto r = simulate(p.system, gs, {}, s, csv);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.steps, 3u);
@@ -175,5 +192,5 @@ TEST(Algorithms, TimeBaseRejectsSubNanosecondSteps) {
   EXPECT_EQ(toTicks(0.01, "h"), 10'000'000);
   EXPECT_EQ(toTicks(1e-9, "h"), 1);
   EXPECT_THROW(toTicks(1.5e-10, "h"), Error);
-  EXPECT_THROW(makeAlgorithm("newton"), Error);
+  EXPECT_THROW(parseCouplingSettings("newton", {}, "test"), Error);
 }

@@ -60,10 +60,8 @@ class System {
   void initialize(const std::vector<StartValue>& starts, Ticks tStart, std::optional<Ticks> tStop);
   void terminate();
 
-  // slave.doStep with error context: Error if the slave throws or discards the step, naming the
-  // component, the time and fmi2DoStep.
-  void doStep(std::size_t i, Ticks t, Ticks h);
-  // The same, but a discarded step is returned (the caller may restore states and retry).
+  // slave.doStep with error context: Error naming the component, the time and fmi2DoStep if the
+  // slave throws; a discarded step is returned (the caller may restore states and retry).
   StepOutcome tryDoStep(std::size_t i, Ticks t, Ticks h);
   // Sets the Integer, Boolean and String inputs of slave i from their sources (Reals are the
   // coupling engine's business: extrapolation, iteration).
@@ -109,31 +107,5 @@ class System {
   static bool move(Batch<T>& b, const std::vector<Slave*>& slaves, Slave& dst, Get get, Set set);
 };
 
-class CouplingAlgorithm {
- public:
-  virtual ~CouplingAlgorithm() = default;
-  virtual const char* name() const = 0;
-  // Advances every slave from t to t + h. On return all inputs hold values consistent with t + h
-  // as far as the algorithm defines them.
-  virtual void step(System& system, Ticks t, Ticks h) = 0;
-};
-
-// Each slave, in order, takes the newest outputs of those before it (and the t_n outputs of
-// those after it), then steps.
-class GaussSeidel final : public CouplingAlgorithm {
- public:
-  const char* name() const override { return "gauss-seidel"; }
-  void step(System& system, Ticks t, Ticks h) override;
-};
-
-// Every slave steps with inputs from t_n; afterwards the t_{n+1} outputs are transferred (settled).
-class Jacobi final : public CouplingAlgorithm {
- public:
-  const char* name() const override { return "jacobi"; }
-  void step(System& system, Ticks t, Ticks h) override;
-};
-
-// "gauss-seidel" | "jacobi"; throws Error listing the choices otherwise.
-std::unique_ptr<CouplingAlgorithm> makeAlgorithm(const std::string& name);
 
 }  // namespace flexflight::master

@@ -31,13 +31,6 @@ struct SimulationResult {
   std::string error;         // the first error, if !ok
 };
 
-// Initializes the system, writes the t0 row, then steps with `algorithm` until settings.stop
-// (the last step is shortened to land on stop exactly), writing rows at every output instant
-// and at the end. An Error stops the run: the result carries it; the rows written so far
-// stay in the CSV. Slaves are terminated only after a successful run.
-SimulationResult simulate(System& system, CouplingAlgorithm& algorithm, const std::vector<StartValue>& starts,
-                          const SimulationSettings& settings, ResultWriter& csv);
-
 // Where a resumed run continues (from a Checkpoint). `restore` is called after
 // System::initialize: it loads the FMU states and the engine's state.
 struct ResumePoint {
