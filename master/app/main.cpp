@@ -6,6 +6,7 @@
 // Exit codes: 0 success, 1 error in the scenario/FMU/run, 2 usage error.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -59,6 +60,8 @@ constexpr const char* kRunUsage =
     "  --fmu-dir DIR      where to look for an FMU that is not found relative to the .ssd\n"
     "                     (default: the build's fmus/ directory)\n"
     "  --no-plot          do not write results.png\n"
+    "  --plot A,B,...     plot these result columns (comp.var) in results.png\n"
+    "                     (default: the scenario's plot attribute, else every column)\n"
     "  --quiet            no progress line (it is shown only when stderr is a terminal)\n"
     "  --checkpoint-steps N    write DIR/checkpoint.ffc every N steps\n"
     "  --checkpoint-seconds T  ... and/or every T s of wall time\n"
@@ -133,6 +136,14 @@ int runCommand(const std::vector<std::string>& args) {
     } else if (a == "--fmu-dir") {
       if (!value(v)) return usageError("--fmu-dir needs a directory", kRunUsage);
       opt.fmuDir = v;
+    } else if (a == "--plot") {
+      if (!value(v) || v.empty()) return usageError("--plot needs a list of result columns (comp.var,comp.var,...)", kRunUsage);
+      std::size_t start = 0;
+      while (start <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', start), v.size());
+        if (comma > start) opt.plotSignals.push_back(v.substr(start, comma - start));
+        start = comma + 1;
+      }
     } else if (a == "--no-plot") {
       opt.plot = false;
     } else if (a == "--quiet") {
@@ -162,7 +173,7 @@ int runCommand(const std::vector<std::string>& args) {
     }
   }
   if (opt.resume && (haveScenario || formatGiven || opt.step || opt.stopTime || opt.algorithm || opt.fmuDir || opt.checkpointSteps || opt.checkpointSeconds))
-    return usageError("run --resume DIR takes the scenario and its options from DIR/checkpoint.ffc (only --quiet and --no-plot may be added)", kRunUsage);
+    return usageError("run --resume DIR takes the scenario and its options from DIR/checkpoint.ffc (only --quiet, --no-plot and --plot may be added)", kRunUsage);
   if (!haveScenario && !opt.resume) return usageError("run: no scenario given", kRunUsage);
   opt.progress = !quiet && isatty(2);
   return flexflight::master::runScenario(opt, std::cout, std::cerr);

@@ -40,15 +40,18 @@ fs::path plotScript() {
   return fs::path(FLEXFLIGHT_SOURCE_DIR) / "scripts" / "plot_csv.py";
 }
 
-// Runs `python plot_csv.py CSV PNG`; returns its exit status (127: could not start).
-int spawnPlot(std::string python, const fs::path& script, const fs::path& csv, const fs::path& png, bool quiet) {
+// Runs `python plot_csv.py CSV PNG [SIGNAL ...]`; returns its exit status (127: could not start).
+int spawnPlot(std::string python, const fs::path& script, const fs::path& csv, const fs::path& png,
+              std::vector<std::string> signals, bool quiet) {
   std::string s = script.string(), c = csv.string(), p = png.string();
-  char* argv[] = {python.data(), s.data(), c.data(), p.data(), nullptr};
+  std::vector<char*> argv{python.data(), s.data(), c.data(), p.data()};
+  for (auto& g : signals) argv.push_back(g.data());
+  argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (quiet) posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  const int started = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv, environ);
+  const int started = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (started != 0) return 127;
   int status = 0;
@@ -58,10 +61,10 @@ int spawnPlot(std::string python, const fs::path& script, const fs::path& csv, c
 
 // python3 from PATH first; if it lacks matplotlib (exit 3: e.g. a pyenv interpreter), the
 // system's /usr/bin/python3, where Debian's python3-matplotlib lives.
-int runPlot(const fs::path& script, const fs::path& csv, const fs::path& png) {
+int runPlot(const fs::path& script, const fs::path& csv, const fs::path& png, const std::vector<std::string>& signals) {
   const bool fallback = fs::exists("/usr/bin/python3");
-  int rc = spawnPlot("python3", script, csv, png, fallback);
-  if ((rc == 3 || rc == 127) && fallback) rc = spawnPlot("/usr/bin/python3", script, csv, png, false);
+  int rc = spawnPlot("python3", script, csv, png, signals, fallback);
+  if ((rc == 3 || rc == 127) && fallback) rc = spawnPlot("/usr/bin/python3", script, csv, png, signals, false);
   return rc;
 }
 
@@ -342,6 +345,18 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
       }
     }
 
+    // The plot's panels: --plot, else the annotation's plot; each must be a result column.
+    std::vector<std::string> plotSignals = opt.plotSignals;
+    if (plotSignals.empty())
+      for (const auto& p : sc.master.plot) plotSignals.push_back(p.str());
+    for (const auto& g : plotSignals)
+      if (std::none_of(columns.begin(), columns.end(), [&](const OutputColumn& c) { return c.header == g; })) {
+        std::string all;
+        for (const auto& c : columns) all += (all.empty() ? "" : ", ") + c.header;
+        throw Error((opt.plotSignals.empty() ? sc.master.where.str() + ": ff:Master plot: " : std::string("--plot: ")) + "'" + g +
+                    "' is not a result column (columns: " + all + ")");
+      }
+
     const std::optional<double> h = opt.step ? opt.step : sc.master.stepSize;
     if (!h) throw Error(sc.file.string() + ": no step size: set stepSize in the ff:Master annotation or pass --step");
     const std::optional<double> stop = opt.stopTime ? opt.stopTime : sc.stopTime;
@@ -546,7 +561,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
         out << "plot skipped: " << script.string() << " not found (set FLEXFLIGHT_PLOT_SCRIPT)\n";
       } else {
         out.flush();  // the script writes to the same terminal
-        const int rc = runPlot(script, csvPath, png);
+        const int rc = runPlot(script, csvPath, png, plotSignals);
         if (rc == 0) out << "plot: " << png.string() << "\n";
         else if (rc == 127) out << "plot skipped: python3 not found\n";
         else out << "plot skipped: " << script.string() << " failed (exit " << rc << "; is python3-matplotlib installed?)\n";

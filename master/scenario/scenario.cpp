@@ -205,13 +205,13 @@ MasterSettings readMaster(xmlNode* annotation, const fs::path& ssd) {
     fail(m.where, std::string("annotation ") + kMasterAnnotationType + " must hold exactly one <ff:Master .../> element");
   xmlNode* e = kids[0];
   m.where = where(ssd, e);
-  static const std::set<std::string> known{"algorithm", "stepSize", "outputInterval", "order", "outputs"};
+  static const std::set<std::string> known{"algorithm", "stepSize", "outputInterval", "order", "outputs", "plot"};
   static const std::set<std::string> coupling(std::begin(kCouplingAttributes), std::end(kCouplingAttributes));
   for (const auto& a : xml::attrNames(e)) {
     if (coupling.count(a)) {
       m.coupling[a] = *xml::attr(e, a.c_str());
     } else if (!known.count(a)) {
-      std::string all = "algorithm, stepSize, outputInterval, order, outputs";
+      std::string all = "algorithm, stepSize, outputInterval, order, outputs, plot";
       for (const auto& c : kCouplingAttributes) all += std::string(", ") + c;
       fail(m.where, "ff:Master: unknown attribute '" + a + "' (known: " + all + ")");
     }
@@ -230,14 +230,20 @@ MasterSettings readMaster(xmlNode* annotation, const fs::path& ssd) {
     if (*m.outputInterval <= 0) fail(m.where, "ff:Master: outputInterval=" + *a + " must be > 0");
   }
   if (auto a = xml::attr(e, "order")) m.order = splitList(*a);
-  if (auto a = xml::attr(e, "outputs")) {
-    for (const auto& s : splitList(*a)) {
-      const auto dot = s.find('.');
-      if (dot == std::string::npos || dot == 0 || dot + 1 == s.size())
-        fail(m.where, "ff:Master: output \"" + s + "\" is not of the form component.variable");
-      m.outputs.push_back({s.substr(0, dot), s.substr(dot + 1)});
-    }
-  }
+  // "comp.var, comp.var, ..." lists.
+  auto refs = [&](const char* attribute, const char* what) {
+    std::vector<VariableRef> out;
+    if (auto a = xml::attr(e, attribute))
+      for (const auto& s : splitList(*a)) {
+        const auto dot = s.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == s.size())
+          fail(m.where, std::string("ff:Master: ") + what + " \"" + s + "\" is not of the form component.variable");
+        out.push_back({s.substr(0, dot), s.substr(dot + 1)});
+      }
+    return out;
+  };
+  m.outputs = refs("outputs", "output");
+  m.plot = refs("plot", "plot signal");
   return m;
 }
 
@@ -348,6 +354,8 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
   }
   for (const auto& o : sc.master.outputs)
     if (!sc.find(o.component)) fail(sc.master.where, "ff:Master outputs: unknown component '" + o.component + "' in " + o.str());
+  for (const auto& o : sc.master.plot)
+    if (!sc.find(o.component)) fail(sc.master.where, "ff:Master plot: unknown component '" + o.component + "' in " + o.str());
   return sc;
 }
 

@@ -197,3 +197,47 @@ TEST(MasterCli, ScenarioErrorIsOneLineWithFileAndLine) {
   EXPECT_NE(o.output.find(expected), std::string::npos) << o.output;
   fs::remove_all(dir);
 }
+
+// The plot's panels are chosen with --plot or the ff:Master plot attribute; a signal that is no
+// result column is refused before anything runs, naming it and listing the columns.
+TEST(Plot, ChosenSignalsAreThePanelsAndUnknownOnesAreRefused) {
+  const fs::path dir = tempDir();
+  std::ifstream in(kData / "oscillator.ssd");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string master = "<ff:Master ";
+  const auto pos = s.find(master);
+  ASSERT_NE(pos, std::string::npos);
+  fs::copy_file(kData / "oscillator.ssv", dir / "oscillator.ssv");
+  auto withPlot = [&](const std::string& plot, const std::string& name) {
+    std::string t = s;
+    t.insert(pos + master.size(), "plot=\"" + plot + "\" ");
+    std::ofstream(dir / name) << t;
+    return "run '" + (dir / name).string() + "' --out '" + (dir / name).string() + ".out' --fmu-dir '" + kFmus.string() + "'";
+  };
+
+  const Outcome unknownColumn = runBinary(withPlot("mass1.x", "a.ssd") + " --plot mass1.x,mass2.nope");
+  EXPECT_EQ(unknownColumn.exitCode, 1) << unknownColumn.output;
+  EXPECT_NE(unknownColumn.output.find("error: --plot: 'mass2.nope' is not a result column (columns: mass1.x, mass1.v, "), std::string::npos)
+      << unknownColumn.output;
+  EXPECT_FALSE(fs::exists(dir / "a.ssd.out" / "results.csv")) << "refused before the run";
+
+  const Outcome unknownComponent = runBinary(withPlot("ghost.x", "b.ssd"));
+  EXPECT_EQ(unknownComponent.exitCode, 1) << unknownComponent.output;
+  EXPECT_NE(unknownComponent.output.find("ff:Master plot: unknown component 'ghost' in ghost.x"), std::string::npos) << unknownComponent.output;
+
+  // Two signals from the scenario, then one from --plot (which wins).
+  const Outcome fromScenario = runBinary(withPlot("mass1.x, mass2.x", "c.ssd"));
+  ASSERT_EQ(fromScenario.exitCode, 0) << fromScenario.output;
+  const Outcome fromCli = runBinary(withPlot("mass1.x, mass2.x", "d.ssd") + " --plot spring.F1");
+  ASSERT_EQ(fromCli.exitCode, 0) << fromCli.output;
+  if (fromScenario.output.find("plot skipped") != std::string::npos) {
+    fs::remove_all(dir);
+    GTEST_SKIP() << "no python3 with matplotlib here: " << fromScenario.output;
+  }
+  EXPECT_NE(fromScenario.output.find("(2 curves)"), std::string::npos) << fromScenario.output;
+  EXPECT_NE(fromCli.output.find("(1 curves)"), std::string::npos) << fromCli.output;
+  EXPECT_TRUE(fs::exists(dir / "c.ssd.out" / "results.png"));
+  fs::remove_all(dir);
+}

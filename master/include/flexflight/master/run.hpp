@@ -67,6 +67,7 @@ struct RunOptions {
   std::optional<std::string> algorithm;
   std::optional<std::filesystem::path> fmuDir;  // fallback folder for FMU files (ScenarioOptions)
   bool plot = true;                             // results.png via scripts/plot_csv.py if possible
+  std::vector<std::string> plotSignals;         // its panels ("comp.var"); empty: the scenario's plot, else all
   bool progress = false;                        // a single updating progress line on err (a terminal)
   std::optional<std::uint64_t> checkpointSteps; // checkpoint every N steps (overrides the scenario)
   std::optional<double> checkpointSeconds;      // checkpoint every T s of wall time

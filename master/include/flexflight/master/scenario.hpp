@@ -74,6 +74,7 @@ struct MasterSettings {
   std::optional<double> outputInterval;    // s; default: every step
   std::vector<std::string> order;          // component order (Gauss-Seidel); default: Elements order
   std::vector<VariableRef> outputs;        // CSV columns; default: all outputs of all components
+  std::vector<VariableRef> plot;           // results.png panels (result columns); default: all (up to 36)
   // Coupling-engine attributes (extrapolation, tolerances, acceleration, step control,
   // checkpoints; names in kCouplingAttributes) as written; parsed and checked by the master's
   // coupling engine (coupling.hpp), which reports errors at `where`.
