@@ -525,6 +525,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
         const auto& md = slaves[i]->modelDescription();
         j << (i ? "," : "") << "\n    {\"name\": " << jsonString(slaves[i]->name()) << ", \"fmu\": " << jsonString(slaves[i]->fmu().fmuPath())
           << ", \"modelName\": " << jsonString(md.modelName) << ", \"guid\": " << jsonString(md.guid)
+          << ", \"fmiVersion\": " << jsonString(md.fmiVersion) << ", \"version\": " << jsonString(md.version)
           << ", \"generationTool\": " << jsonString(md.generationTool) << ", \"wallSeconds\": " << jsonNumber(st.slaveSeconds[i]) << "}";
       }
       j << "\n  ],\n  \"settings\": {\"startTime\": " << jsonNumber(sc.startTime) << ", \"stopTime\": " << jsonNumber(*stop)
