@@ -1,47 +1,24 @@
 // Test FMU "faulty": steps normally until a step would pass t_fail, then throws Error
 // (-> fmi2Error) or, with discard = true, Discard (-> fmi2Discard).
-#include <algorithm>
-#include <cmath>
 #include <memory>
 #include <sstream>
 
+#include "fail_at.hpp"
 #include "faulty_variables.hpp"
-#include "fmi2/slave.hpp"
 
 namespace {
 
-namespace vr = flexflight::fmu::faulty::vr;
-using flexflight::fmi2::Context;
-
-class Faulty final : public flexflight::fmi2::Model {
+class Faulty final : public flexflight::fmu::test::FailAt<flexflight::fmu::faulty::vr::Vr> {
  public:
-  explicit Faulty(Context ctx) : Model(std::move(ctx)) {
-    bind(vr::t_fail, &tFail_);
-    bind(vr::discard, &discard_);
-    bind(vr::u, &u_);
-    bind(vr::t_reached, &tReached_);
-    bind(vr::steps, &steps_);
-  }
-  void initialize(double t0) override {
-    tReached_ = t0;
-    steps_ = 0;
-  }
-  void step(double t, double h) override {
-    // Relative slack so that a step ending exactly at t_fail (up to rounding) still succeeds.
-    if (t + h > tFail_ + 1e-9 * std::max(1.0, std::fabs(tFail_))) {
-      std::ostringstream m;
-      m << "deliberate failure: step from t = " << t << " s by h = " << h << " s passes t_fail = " << tFail_ << " s";
-      if (discard_) throw flexflight::fmi2::Discard(m.str());
-      throw flexflight::fmi2::Error(m.str());
-    }
-    tReached_ = t + h;
-    ++steps_;
-  }
+  using FailAt::FailAt;
 
  private:
-  double tFail_ = 0.5, u_ = 0, tReached_ = 0;
-  bool discard_ = false;
-  int steps_ = 0;
+  void fail(double t, double h) override {
+    std::ostringstream m;
+    m << "deliberate failure: step from t = " << t << " s by h = " << h << " s passes t_fail = " << tFail() << " s";
+    if (discard()) throw flexflight::fmi2::Discard(m.str());
+    throw flexflight::fmi2::Error(m.str());
+  }
 };
 
 }  // namespace

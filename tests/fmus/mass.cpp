@@ -1,12 +1,12 @@
 // Test FMU "mass": m x'' = F - k0 x - c0 x', F held constant over a communication step,
 // classical RK4 with n_sub sub-steps (its error, O(h^4), stays far below the coupling error the
 // master tests measure).
-#include <cmath>
 #include <memory>
 #include <string>
 
 #include "fmi2/slave.hpp"
 #include "mass_variables.hpp"
+#include "rk4.hpp"
 
 namespace {
 
@@ -35,17 +35,9 @@ class Mass final : public flexflight::fmi2::Model {
     v_ = v0_;
   }
 
-  void step(double, double h) override {
-    const double dt = h / nSub_;
-    auto acc = [&](double x, double v) { return (F_ - k0_ * x - c0_ * v) / m_; };
-    for (int i = 0; i < nSub_; ++i) {
-      const double k1x = v_, k1v = acc(x_, v_);
-      const double k2x = v_ + 0.5 * dt * k1v, k2v = acc(x_ + 0.5 * dt * k1x, v_ + 0.5 * dt * k1v);
-      const double k3x = v_ + 0.5 * dt * k2v, k3v = acc(x_ + 0.5 * dt * k2x, v_ + 0.5 * dt * k2v);
-      const double k4x = v_ + dt * k3v, k4v = acc(x_ + dt * k3x, v_ + dt * k3v);
-      x_ += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-      v_ += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    }
+  void step(double t, double h) override {
+    flexflight::fmu::test::rk4(t, h, nSub_, x_, v_,
+                               [&](double, double x, double v) { return (F_ - k0_ * x - c0_ * v) / m_; });
   }
 
  private:

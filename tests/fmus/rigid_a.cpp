@@ -7,6 +7,7 @@
 
 #include "fmi2/slave.hpp"
 #include "rigid_a_variables.hpp"
+#include "rk4.hpp"
 
 namespace {
 
@@ -40,19 +41,12 @@ class RigidA final : public flexflight::fmi2::Model {
   }
 
   void step(double t, double h) override {
-    const double dt = h / nSub_;
-    auto acc = [&](double tau, double x) { return (F0_ * std::cos(w_ * tau) - k1_ * x + inputAt(vr::F, tau)) / m1_; };
-    for (int i = 0; i < nSub_; ++i) {
-      const double s = t + i * dt;
-      const double k1x = v_, k1v = acc(s, x_);
-      const double k2x = v_ + 0.5 * dt * k1v, k2v = acc(s + 0.5 * dt, x_ + 0.5 * dt * k1x);
-      const double k3x = v_ + 0.5 * dt * k2v, k3v = acc(s + 0.5 * dt, x_ + 0.5 * dt * k2x);
-      const double k4x = v_ + dt * k3v, k4v = acc(s + dt, x_ + dt * k3x);
-      x_ += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-      v_ += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    }
+    auto acc = [&](double tau, double x, double) {
+      return (F0_ * std::cos(w_ * tau) - k1_ * x + inputAt(vr::F, tau)) / m1_;
+    };
+    flexflight::fmu::test::rk4(t, h, nSub_, x_, v_, acc);
     t_ = t + h;
-    a_ = acc(t_, x_);
+    a_ = acc(t_, x_, v_);
   }
 
   // After the master sets F at a communication point (t_ is the current time).

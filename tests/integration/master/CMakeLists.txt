@@ -3,6 +3,8 @@
 # (when the flight FMU exists) flight-through-master == flight core run directly.
 add_executable(master_integration_tests algorithm_test.cpp master_test.cpp)
 target_link_libraries(master_integration_tests PRIVATE flexflight_run GTest::gtest_main)
+# mock_slave.hpp
+target_include_directories(master_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../master)
 target_compile_definitions(master_integration_tests PRIVATE
   FLEXFLIGHT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   FLEXFLIGHT_TEST_FMU_DIR="${FLEXFLIGHT_TEST_FMU_DIR}"

@@ -11,6 +11,7 @@
 #include "flexflight/master/results.hpp"
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/run.hpp"
+#include "mock_slave.hpp"
 
 namespace fs = std::filesystem;
 using namespace flexflight::master;
@@ -18,23 +19,12 @@ using namespace flexflight::master;
 namespace {
 
 // y' = u, integrated exactly over a step with u held: y(t+h) = y(t) + h u. vr 0: u, vr 1: y.
-class Integrator final : public Slave {
+class Integrator final : public fftest::MockSlave {
  public:
-  Integrator(std::string name, double y0) : name_(std::move(name)), y_(y0) {
-    VariableDescription u, y;
-    u.name = "u";
-    u.vr = 0;
-    u.causality = Causality::input;
-    y.name = "y";
-    y.vr = 1;
-    y.causality = Causality::output;
-    vars_ = {u, y};
-  }
-  const std::string& name() const override { return name_; }
-  const std::vector<VariableDescription>& variables() const override { return vars_; }
-  void setupExperiment(double, std::optional<double>) override {}
-  void enterInitialization() override {}
-  void exitInitialization() override {}
+  Integrator(std::string name, double y0)
+      : MockSlave(std::move(name),
+                  {fftest::variable("u", 0, Causality::input), fftest::variable("y", 1, Causality::output)}),
+        y_(y0) {}
   StepOutcome doStep(double t, double h) override {
     if (failAt && t >= *failAt) throw Error("boom at " + std::to_string(t));
     times.push_back(t);
@@ -50,12 +40,6 @@ class Integrator final : public Slave {
   void setReal(const std::vector<unsigned>& vrs, const std::vector<double>& v) override {
     for (std::size_t i = 0; i < vrs.size(); ++i) (vrs[i] == 0 ? u_ : y_) = v[i];
   }
-  void getInteger(const std::vector<unsigned>&, std::vector<int>&) override {}
-  void setInteger(const std::vector<unsigned>&, const std::vector<int>&) override {}
-  void getBoolean(const std::vector<unsigned>&, std::vector<bool>&) override {}
-  void setBoolean(const std::vector<unsigned>&, const std::vector<bool>&) override {}
-  void getString(const std::vector<unsigned>&, std::vector<std::string>&) override {}
-  void setString(const std::vector<unsigned>&, const std::vector<std::string>&) override {}
   bool canSaveState() const override { return false; }
   std::unique_ptr<SlaveState> saveState() override { throw Error("no state"); }
   void restoreState(const SlaveState&) override { throw Error("no state"); }
@@ -68,8 +52,6 @@ class Integrator final : public Slave {
   bool terminated = false;
 
  private:
-  std::string name_;
-  std::vector<VariableDescription> vars_;
   double u_ = 0, y_ = 0;
 };
 
@@ -95,6 +77,30 @@ fs::path tempDir() {
   std::string t = (fs::temp_directory_path() / "ff_alg_XXXXXX").string();
   if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
   return t;
+}
+
+struct PairRun {
+  SimulationResult result;
+  ResultTable table;  // the rows written: time, a.y, b.y
+};
+
+// simulate() of p with `algorithm` from 0 to stop in steps of h, a row every outputInterval
+// (after every step if 0).
+PairRun simulatePair(Pair& p, Scheme algorithm, double stop, double h, double outputInterval = 0) {
+  const fs::path dir = tempDir();
+  PairRun run;
+  {
+    ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}, {1, 1, VarType::Real, "b.y"}});
+    SimulationSettings s;
+    s.stop = toTicks(stop, "stop");
+    s.step = toTicks(h, "h");
+    if (outputInterval > 0) s.outputInterval = toTicks(outputInterval, "dt_out");
+    CouplingEngine engine(p.system, scheme(algorithm));
+    run.result = simulate(p.system, engine, {}, s, csv);
+  }
+  run.table = readResultTable(dir / "r.csv");
+  fs::remove_all(dir);
+  return run;
 }
 
 }  // namespace
@@ -129,63 +135,40 @@ TEST(Algorithms, JacobiUsesOutputsFromTn) {
 
 TEST(Algorithms, TicksGiveExactInstantsAndOutputInterval) {
   Pair p;
-  const fs::path dir = tempDir();
-  ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}, {1, 1, VarType::Real, "b.y"}});
-  SimulationSettings s;
-  s.start = 0;
-  s.stop = toTicks(10.0, "stop");
-  s.step = toTicks(0.1, "h");  // 0.1 is not exact in binary; summing it 100 times gives 9.99999999999998
-  s.outputInterval = toTicks(0.5, "dt_out");
-  CouplingEngine gs(p.system, scheme(Scheme::gaussSeidel));
-  const auto r = simulate(p.system, gs, {}, s, csv);
+  // h = 0.1 is not exact in binary; summing it 100 times gives 9.99999999999998
+  const auto [r, t] = simulatePair(p, Scheme::gaussSeidel, 10.0, 0.1, 0.5);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.steps, 100u);
   EXPECT_EQ(r.tEnd, 10 * kTicksPerSecond);
   ASSERT_EQ(p.a.times.size(), 100u);
   for (std::size_t n = 0; n < 100; ++n) EXPECT_EQ(p.a.times[n], static_cast<double>(n) / 10.0) << n;  // nearest double to n/10
   EXPECT_TRUE(p.a.terminated && p.b.terminated);
-  const auto t = readResultTable(dir / "r.csv");
   ASSERT_EQ(t.rows.size(), 21u);  // t = 0, 0.5, ..., 10
   EXPECT_EQ(t.rows[3][0], 1.5);
   EXPECT_EQ(t.rows[20][0], 10.0);
   EXPECT_EQ(t.rows[20][1], p.a.y());
-  fs::remove_all(dir);
 }
 
 TEST(Algorithms, LastStepIsShortenedToTheStopTime) {
   Pair p;
-  const fs::path dir = tempDir();
-  ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}});
-  SimulationSettings s;
-  s.stop = toTicks(0.25, "stop");
-  s.step = toTicks(0.1, "h");
-  CouplingEngine j(p.system, scheme(Scheme::jacobi));
-  const auto r = simulate(p.system, j, {}, s, csv);
+  const auto [r, t] = simulatePair(p, Scheme::jacobi, 0.25, 0.1);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.steps, 3u);
   ASSERT_EQ(p.a.steps.size(), 3u);
   EXPECT_NEAR(p.a.steps[2], 0.05, 1e-15);
-  EXPECT_EQ(readResultTable(dir / "r.csv").rows.back()[0], 0.25);
-  fs::remove_all(dir);
+  EXPECT_EQ(t.rows.back()[0], 0.25);
 }
 
 TEST(Algorithms, ErrorStopsTheRunKeepsRowsAndNamesTheComponent) {
   Pair p;
   p.b.failAt = 0.3;
-  const fs::path dir = tempDir();
-  ResultWriter csv(dir / "r.csv", {{0, 1, VarType::Real, "a.y"}});
-  SimulationSettings s;
-  s.stop = toTicks(1.0, "stop");
-  s.step = toTicks(0.1, "h");
-  CouplingEngine gs(p.system, scheme(Scheme::gaussSeidel));
-  const auto r = simulate(p.system, gs, {}, s, csv);
+  const auto [r, t] = simulatePair(p, Scheme::gaussSeidel, 1.0, 0.1);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.steps, 3u);
   // The slave's message does not name the call, so the master adds it.
   EXPECT_EQ(r.error.rfind("component 'b' at t = 0.3 s: fmi2DoStep(h = 0.1 s) failed: boom at 0.3", 0), 0u) << r.error;
-  EXPECT_EQ(readResultTable(dir / "r.csv").rows.size(), 4u);  // t = 0, 0.1, 0.2, 0.3
+  EXPECT_EQ(t.rows.size(), 4u);  // t = 0, 0.1, 0.2, 0.3
   EXPECT_FALSE(p.a.terminated);
-  fs::remove_all(dir);
 }
 
 TEST(Algorithms, TimeBaseRejectsSubNanosecondSteps) {

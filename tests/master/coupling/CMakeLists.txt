@@ -5,6 +5,9 @@
 # (coupling_binary_tests).
 add_executable(coupling_tests engine_test.cpp rigid_test.cpp adaptive_test.cpp)
 target_link_libraries(coupling_tests PRIVATE flexflight_run GTest::gtest_main)
+# mock_slave.hpp (tests/master) for the mock slaves; rk4.hpp (tests/fmus): rigid_test replicates
+# rigid_a's step with the FMU's own integrator.
+target_include_directories(coupling_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR}/../../fmus)
 target_compile_definitions(coupling_tests PRIVATE FLEXFLIGHT_TEST_FMU_DIR="${FLEXFLIGHT_TEST_FMU_DIR}")
 add_dependencies(coupling_tests rigid_a_package rigid_b_package picky_package)
 gtest_discover_tests(coupling_tests DISCOVERY_TIMEOUT 30)

@@ -11,6 +11,7 @@
 #include "flexflight/master/checkpoint.hpp"
 #include "flexflight/master/coupling.hpp"
 #include "flexflight/master/error.hpp"
+#include "mock_slave.hpp"
 
 using namespace flexflight::master;
 namespace fs = std::filesystem;
@@ -20,27 +21,21 @@ namespace {
 // Mock with n Real inputs (vr 0..n-1) and n outputs (vr n..2n-1). After doStep to t + h:
 // y = M u + b(t + h) with the inputs as held (or their value at t + h when derivatives were set).
 // The output before any step is b(t0). State: time and outputs.
-class Affine final : public Slave {
+class Affine final : public fftest::MockSlave {
  public:
-  Affine(std::string name, std::vector<std::vector<double>> M, std::function<double(std::size_t, double)> b, bool canSave = true,
-         bool interp = false)
-      : name_(std::move(name)), M_(std::move(M)), b_(std::move(b)), canSave_(canSave), interp_(interp) {
+  Affine(std::string name, std::vector<std::vector<double>> M, std::function<double(std::size_t, double)> b,
+         bool canSave = true, bool interp = false)
+      : MockSlave(std::move(name), variablesOf(M.size())),
+        M_(std::move(M)),
+        b_(std::move(b)),
+        canSave_(canSave),
+        interp_(interp) {
     const std::size_t n = M_.size();
     u_.assign(n, 0.0);
     du_.assign(n, 0.0);
     y_.assign(n, 0.0);
-    for (unsigned k = 0; k < 2 * n; ++k) {
-      VariableDescription v;
-      v.name = (k < n ? "u" : "y") + std::to_string(k % n);
-      v.vr = k;
-      v.causality = k < n ? Causality::input : Causality::output;
-      vars_.push_back(v);
-    }
   }
-  const std::string& name() const override { return name_; }
-  const std::vector<VariableDescription>& variables() const override { return vars_; }
   void setupExperiment(double t0, std::optional<double>) override { t_ = t0; }
-  void enterInitialization() override {}
   void exitInitialization() override {
     for (std::size_t i = 0; i < y_.size(); ++i) y_[i] = b_(i, t_);
   }
@@ -58,7 +53,6 @@ class Affine final : public Slave {
     ++steps;
     return StepOutcome::ok;
   }
-  void terminate() override {}
   void getReal(const std::vector<unsigned>& vrs, std::vector<double>& v) override {
     v.clear();
     for (unsigned r : vrs) v.push_back(r < u_.size() ? u_[r] : y_[r - u_.size()]);
@@ -73,12 +67,6 @@ class Affine final : public Slave {
       du_.at(vrs[i]) = v[i];
     }
   }
-  void getInteger(const std::vector<unsigned>&, std::vector<int>&) override {}
-  void setInteger(const std::vector<unsigned>&, const std::vector<int>&) override {}
-  void getBoolean(const std::vector<unsigned>&, std::vector<bool>&) override {}
-  void setBoolean(const std::vector<unsigned>&, const std::vector<bool>&) override {}
-  void getString(const std::vector<unsigned>&, std::vector<std::string>&) override {}
-  void setString(const std::vector<unsigned>&, const std::vector<std::string>&) override {}
   struct State : SlaveState {
     double t;
     std::vector<double> u, y;
@@ -106,8 +94,15 @@ class Affine final : public Slave {
   std::function<void()> onStep;  // extra work in doStep (the wall-time test)
 
  private:
-  std::string name_;
-  std::vector<VariableDescription> vars_;
+  // u0..u(n-1) (vr 0..n-1), then y0..y(n-1) (vr n..2n-1).
+  static std::vector<VariableDescription> variablesOf(std::size_t n) {
+    std::vector<VariableDescription> vars;
+    for (unsigned k = 0; k < 2 * n; ++k)
+      vars.push_back(fftest::variable((k < n ? "u" : "y") + std::to_string(k % n), k,
+                                      k < n ? Causality::input : Causality::output));
+    return vars;
+  }
+
   std::vector<std::vector<double>> M_;
   std::function<double(std::size_t, double)> b_;
   bool canSave_, interp_;
@@ -121,25 +116,47 @@ Coupling link(std::size_t from, unsigned fromVr, std::size_t to, unsigned toVr) 
 
 double quad(double t) { return 1.0 + 2.0 * t - 3.0 * t * t; }
 
+// n accepted steps of h from t = 0; a fatal failure at the first that is not ok.
+void stepOk(CouplingEngine& e, int n, Ticks h) {
+  for (int k = 0; k < n; ++k) {
+    ASSERT_EQ(e.step(k * h, h), StepOutcome::ok);
+    e.commit((k + 1) * h);
+  }
+}
+
+CouplingSettings extrapolating(Scheme scheme, int order) {
+  CouplingSettings s;
+  s.scheme = scheme;
+  s.extrapolationOrder = order;
+  return s;
+}
+
+double zero(std::size_t, double) {
+  return 0.0;
+}
+
+// source: y = quad(t) (M = 0); sink: records what it is given (interp: it takes input
+// derivatives); coupled with `settings`, started at t = 0.
+struct QuadToSink {
+  QuadToSink(const CouplingSettings& settings, bool interp)
+      : sink("sink", {{0.0}}, zero, true, interp), engine(sys, settings) {
+    sys.initialize({}, 0, toTicks(1.0, "stop"));
+    engine.start(0);
+  }
+  Affine src{"src", {{0.0}}, [](std::size_t, double t) { return quad(t); }};
+  Affine sink;
+  System sys{{&src, &sink}, {link(0, 1, 1, 0)}};
+  CouplingEngine engine;
+};
+
 }  // namespace
 
 TEST(Extrapolation, QuadraticIsExactForAQuadraticSignalHeldAsTheStepMean) {
-  // source: y = quad(t) (M = 0); sink: records what it is given. Jacobi: the sink's input over
-  // [t, t+h] is extrapolated from the source's outputs at t, t-h, t-2h.
-  Affine src("src", {{0.0}}, [](std::size_t, double t) { return quad(t); });
-  Affine sink("sink", {{0.0}}, [](std::size_t, double) { return 0.0; });
-  System sys({&src, &sink}, {link(0, 1, 1, 0)});
-  CouplingSettings s;
-  s.scheme = Scheme::jacobi;
-  s.extrapolationOrder = 2;
-  CouplingEngine e(sys, s);
-  sys.initialize({}, 0, toTicks(1.0, "stop"));
-  e.start(0);
-  const Ticks h = toTicks(0.1, "h");
-  for (int n = 0; n < 5; ++n) {
-    ASSERT_EQ(e.step(n * h, h), StepOutcome::ok);
-    e.commit((n + 1) * h);
-  }
+  // Jacobi: the sink's input over [t, t+h] is extrapolated from the source's outputs at t, t-h,
+  // t-2h.
+  QuadToSink q(extrapolating(Scheme::jacobi, 2), false);
+  const Affine& sink = q.sink;
+  ASSERT_NO_FATAL_FAILURE(stepOk(q.engine, 5, toTicks(0.1, "h")));
   // step 4 (from t = 0.4): three past samples -> exact; mean of quad over [0.4, 0.5]
   const double t = 0.4, hs = 0.1;
   const double mean = 1.0 + 2.0 * (t + hs / 2) - (std::pow(t + hs, 3) - std::pow(t, 3)) / hs;
@@ -150,34 +167,16 @@ TEST(Extrapolation, QuadraticIsExactForAQuadraticSignalHeldAsTheStepMean) {
 }
 
 TEST(Extrapolation, InterpolatingSlaveGetsStartValueAndSlope) {
-  Affine src("src", {{0.0}}, [](std::size_t, double t) { return quad(t); });
-  Affine sink("sink", {{0.0}}, [](std::size_t, double) { return 0.0; }, true, true);
-  System sys({&src, &sink}, {link(0, 1, 1, 0)});
-  CouplingSettings s;
-  s.scheme = Scheme::jacobi;
-  s.extrapolationOrder = 2;
-  CouplingEngine e(sys, s);
-  sys.initialize({}, 0, toTicks(1.0, "stop"));
-  e.start(0);
   const Ticks h = toTicks(0.1, "h");
-  for (int n = 0; n < 4; ++n) {
-    e.step(n * h, h);
-    e.commit((n + 1) * h);
-  }
-  EXPECT_NEAR(sink.held[3][0], quad(0.3), 1e-13);
-  EXPECT_NEAR(sink.derivs[3][0], (quad(0.4) - quad(0.3)) / 0.1, 1e-11);
+  QuadToSink j(extrapolating(Scheme::jacobi, 2), true);
+  ASSERT_NO_FATAL_FAILURE(stepOk(j.engine, 4, h));
+  EXPECT_NEAR(j.sink.held[3][0], quad(0.3), 1e-13);
+  EXPECT_NEAR(j.sink.derivs[3][0], (quad(0.4) - quad(0.3)) / 0.1, 1e-11);
   // Gauss-Seidel: the source has already stepped, so the sink is interpolated between t and t+h
-  Affine src2("src", {{0.0}}, [](std::size_t, double t) { return quad(t); });
-  Affine sink2("sink", {{0.0}}, [](std::size_t, double) { return 0.0; }, true, true);
-  System sys2({&src2, &sink2}, {link(0, 1, 1, 0)});
-  s.scheme = Scheme::gaussSeidel;
-  s.extrapolationOrder = 1;
-  CouplingEngine e2(sys2, s);
-  sys2.initialize({}, 0, toTicks(1.0, "stop"));
-  e2.start(0);
-  e2.step(0, h);
-  EXPECT_NEAR(sink2.held[0][0], quad(0.0), 1e-15);
-  EXPECT_NEAR(sink2.derivs[0][0], (quad(0.1) - quad(0.0)) / 0.1, 1e-12);
+  QuadToSink gs(extrapolating(Scheme::gaussSeidel, 1), true);
+  gs.engine.step(0, h);
+  EXPECT_NEAR(gs.sink.held[0][0], quad(0.0), 1e-15);
+  EXPECT_NEAR(gs.sink.derivs[0][0], (quad(0.1) - quad(0.0)) / 0.1, 1e-12);
 }
 
 namespace {
@@ -202,11 +201,7 @@ int iterationsToConverge(Scheme scheme, Acceleration acc, double* yA0 = nullptr,
   CouplingEngine e(p.sys, s);
   p.sys.initialize({}, 0, toTicks(10.0, "stop"));
   e.start(0);
-  const Ticks h = toTicks(0.1, "h");
-  for (int n = 0; n < steps; ++n) {
-    EXPECT_EQ(e.step(n * h, h), StepOutcome::ok);
-    e.commit((n + 1) * h);
-  }
+  stepOk(e, steps, toTicks(0.1, "h"));
   if (yA0) {
     std::vector<double> y;
     p.A.getReal({2}, y);
@@ -318,29 +313,18 @@ TEST(Checkpoint, FileRoundTripAndEngineState) {
 
 // A slave that only takes time, on a fake clock: its k-th doStep advances the clock by
 // busy(k) (and adds it to `spent`), a state save by 50 ns.
-class Spinner final : public Slave {
+class Spinner final : public fftest::MockSlave {
  public:
-  Spinner(std::int64_t& clock, std::function<std::int64_t(int)> busy) : clock_(clock), busy_(std::move(busy)) {}
-  const std::string& name() const override { return name_; }
-  const std::vector<VariableDescription>& variables() const override { return vars_; }
-  void setupExperiment(double, std::optional<double>) override {}
-  void enterInitialization() override {}
-  void exitInitialization() override {}
+  Spinner(std::int64_t& clock, std::function<std::int64_t(int)> busy)
+      : MockSlave("spinner", {}), clock_(clock), busy_(std::move(busy)) {}
   StepOutcome doStep(double, double) override {
     const std::int64_t d = busy_(k_++);
     clock_ += d;
     spent += 1e-9 * static_cast<double>(d);
     return StepOutcome::ok;
   }
-  void terminate() override {}
   void getReal(const std::vector<unsigned>&, std::vector<double>&) override {}
   void setReal(const std::vector<unsigned>&, const std::vector<double>&) override {}
-  void getInteger(const std::vector<unsigned>&, std::vector<int>&) override {}
-  void setInteger(const std::vector<unsigned>&, const std::vector<int>&) override {}
-  void getBoolean(const std::vector<unsigned>&, std::vector<bool>&) override {}
-  void setBoolean(const std::vector<unsigned>&, const std::vector<bool>&) override {}
-  void getString(const std::vector<unsigned>&, std::vector<std::string>&) override {}
-  void setString(const std::vector<unsigned>&, const std::vector<std::string>&) override {}
   bool canSaveState() const override { return true; }
   std::unique_ptr<SlaveState> saveState() override {
     clock_ += 50;
@@ -356,8 +340,6 @@ class Spinner final : public Slave {
   std::int64_t& clock_;
   std::function<std::int64_t(int)> busy_;
   int k_ = 0;
-  std::string name_ = "spinner";
-  std::vector<VariableDescription> vars_;
 };
 
 // The per-component wall time is sampled for cheap calls (a clock read pair in ~1 of up to 64
@@ -382,12 +364,8 @@ TEST(WallTime, SampledEstimateMatchesTheTimeSpentInDoStep) {
     engine.setClock([&] { return clock; });
     sys.initialize({}, 0, std::nullopt);
     engine.start(0);
-    const Ticks h = 1'000'000;
     const int n = 200000;  // ~3000 samples per timer: the estimate scatters by 1.4 % / 3.1 % (1 sigma)
-    for (int i = 0; i < n; ++i) {
-      ASSERT_EQ(engine.step(i * h, h), StepOutcome::ok);
-      engine.commit((i + 1) * h);
-    }
+    ASSERT_NO_FATAL_FAILURE(stepOk(engine, n, 1'000'000));
     const double estimate = engine.stats().slaveSeconds[0];
     std::printf("%s, %d steps: time in doStep and saves %.6g s, sampled estimate %.6g s, ratio %.4f\n", c.what, n, a.spent, estimate,
                 estimate / a.spent);

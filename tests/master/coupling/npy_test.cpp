@@ -12,18 +12,15 @@
 // - a String column is refused with an error naming the column and the format.
 #include <gtest/gtest.h>
 
-#include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "flexflight/master/checkpoint.hpp"
 #include "flexflight/master/error.hpp"
@@ -32,8 +29,9 @@
 #include "spawn.hpp"
 
 using namespace flexflight::master;
+using fftest::Finished;
+using fftest::runFlexflight;
 using fftest::slurp;
-using fftest::spawn;
 using fftest::waitExit;
 namespace fs = std::filesystem;
 
@@ -44,50 +42,14 @@ const char* const kPython = "/usr/bin/python3";
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// The mass oscillator (x = cos t: m 1, k0 1, x0 1) driving the crashy FMU, which crashes in the
-// step that would pass t_fail (SIGFPE if fpe, else SIGSEGV). Columns of every type: Reals
-// (oscillator.x, oscillator.v, buggy.t_reached), an Integer (buggy.steps), a Boolean parameter
-// (buggy.discard = fpe).
+// The crash scenario (rigid_scenario.hpp) with columns of every type: Reals (oscillator.x,
+// oscillator.v, buggy.t_reached), an Integer (buggy.steps), a Boolean parameter (buggy.discard =
+// fpe).
 fs::path writeMixed(const fs::path& dir, double tFail, bool fpe, double stop, double step, double outputInterval) {
-  std::ofstream f(dir / "mixed.ssd");
-  f << R"(<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="mixed"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    xmlns:ff="http://flexflight.org/master">
-  <ssd:System name="mixed">
-    <ssd:Elements>
-      <ssd:Component name="oscillator" source=")"
-    << (kFmus / "mass.fmu").string() << R"("/>
-      <ssd:Component name="buggy" source=")"
-    << (kFmus / "crashy.fmu").string() << R"("/>
-    </ssd:Elements>
-    <ssd:Connections>
-      <ssd:Connection startElement="oscillator" startConnector="x" endElement="buggy" endConnector="u"/>
-    </ssd:Connections>
-    <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
-      <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
-        <ssv:Parameter name="oscillator.k0"><ssv:Real value="1"/></ssv:Parameter>
-        <ssv:Parameter name="oscillator.x0"><ssv:Real value="1"/></ssv:Parameter>
-        <ssv:Parameter name="buggy.t_fail"><ssv:Real value=")"
-    << fftest::num(tFail) << R"("/></ssv:Parameter>
-        <ssv:Parameter name="buggy.discard"><ssv:Boolean value=")"
-    << (fpe ? "true" : "false") << R"("/></ssv:Parameter>
-      </ssv:Parameters></ssv:ParameterSet>
-    </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime=")"
-    << fftest::num(stop) << R"(">
-    <ssd:Annotations><ssc:Annotation type="org.flexflight.master">
-      <ff:Master stepSize=")"
-    << fftest::num(step) << R"(" outputInterval=")" << fftest::num(outputInterval)
-    << R"(" outputs="oscillator.x,oscillator.v,buggy.t_reached,buggy.steps,buggy.discard"/>
-    </ssc:Annotation></ssd:Annotations>
-  </ssd:DefaultExperiment>
-</ssd:SystemStructureDescription>
-)";
-  return dir / "mixed.ssd";
+  return fftest::writeCrashScenario(
+      dir, kFmus, tFail, fpe, stop, step,
+      "outputInterval=\"" + fftest::num(outputInterval) +
+          "\" outputs=\"oscillator.x,oscillator.v,buggy.t_reached,buggy.steps,buggy.discard\"");
 }
 
 const std::vector<std::string> kMixedHeader{"time", "oscillator.x", "oscillator.v", "buggy.t_reached", "buggy.steps", "buggy.discard"};
@@ -136,20 +98,6 @@ T recordField(const NpyLayout& l, std::size_t row, std::size_t offset) {
   T v{};
   std::memcpy(&v, l.bytes.data() + l.headerBytes + row * kMixedRecord + offset, sizeof v);
   return v;
-}
-
-struct Finished {
-  int rc = -1;
-  std::string log;
-};
-
-Finished runFlexflight(const std::vector<std::string>& args, const fs::path& log) {
-  Finished r;
-  const pid_t pid = spawn(args, log);
-  if (pid <= 0) return r;
-  r.rc = waitExit(pid);
-  r.log = slurp(log);
-  return r;
 }
 
 void expectSameTables(const ResultTable& a, const ResultTable& b) {
@@ -300,30 +248,17 @@ TEST(Npy, NumpyLoadsTheFileWithTheSameRowsNamesAndValues) {
 
 TEST(Npy, KilledAndResumedRunGivesTheSameNpyBitwise) {
   const fs::path dir = fftest::tempDir("ff_npy");
-  const std::map<std::string, std::string> master{{"algorithm", "implicit"},  {"acceleration", "iqn-ils"},
-                                                  {"extrapolation", "linear"}, {"relTol", "1e-9"},
-                                                  {"outputInterval", "0.01"},  {"checkpointSteps", "2000"}};
-  const fs::path ssd = fftest::writeRigidScenario(dir, kFmus, fftest::heavy(4), master, 60.0, 0.001);
+  const fs::path ssd = fftest::writeCheckpointedScenario(dir, kFmus);
 
   const Finished ref = runFlexflight({"run", ssd.string(), "--out", (dir / "ref").string(), "--format", "npy", "--no-plot", "--quiet"},
                                 dir / "ref.log");
   ASSERT_EQ(ref.rc, 0) << ref.log;
 
   const fs::path out = dir / "run";
-  const pid_t pid = spawn({"run", ssd.string(), "--out", out.string(), "--format", "npy", "--no-plot", "--quiet"}, dir / "run.log");
-  ASSERT_GT(pid, 0);
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(out / kCheckpointFile) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  std::this_thread::sleep_for(std::chrono::milliseconds(60));  // let it run past the checkpoint
-  ASSERT_EQ(kill(pid, SIGKILL), 0);
-  bool signaled = false;
-  waitExit(pid, &signaled);
-  ASSERT_TRUE(signaled) << "the run finished before it could be killed; make it longer\n" << slurp(dir / "run.log");
-  const Checkpoint c = readCheckpoint(out / kCheckpointFile);
-  EXPECT_GT(c.t, 0);
-  EXPECT_LT(c.t, 60LL * 1'000'000'000);
-  EXPECT_EQ(c.steps % 2000, 0u);
+  ASSERT_NO_FATAL_FAILURE(
+      fftest::killAfter({"run", ssd.string(), "--out", out.string(), "--format", "npy", "--no-plot", "--quiet"},
+                        out / kCheckpointFile, dir / "run.log"));
+  const Checkpoint c = fftest::readMidRunCheckpoint(out);
 
   // The file cut by the kill loads: its header counts rows that are in it, at least the
   // checkpoint's (flushed before the checkpoint was written).
@@ -425,24 +360,11 @@ TEST(Npy, StringOutputOfARunIsRefusedWithExitOne) {
   const fs::path dir = fftest::tempDir("ff_npy");
   {
     std::ofstream f(dir / "string.ssd");
-    f << R"(<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="string_column"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ff="http://flexflight.org/master">
-  <ssd:System name="string_column">
-    <ssd:Elements>
+    f << fftest::ssdBegin("string_column") << R"(    <ssd:Elements>
       <ssd:Component name="s" source=")"
       << FLEXFLIGHT_STRUCTURE_FMU << R"("/>
     </ssd:Elements>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="0.01">
-    <ssd:Annotations><ssc:Annotation type="org.flexflight.master">
-      <ff:Master stepSize="0.001" outputs="s.integrator"/>
-    </ssc:Annotation></ssd:Annotations>
-  </ssd:DefaultExperiment>
-</ssd:SystemStructureDescription>
-)";
+)" << fftest::ssdEnd(0.01, R"(stepSize="0.001" outputs="s.integrator")");
   }
   const Finished npy = runFlexflight({"run", (dir / "string.ssd").string(), "--out", (dir / "npy").string(), "--format", "npy", "--no-plot"},
                                 dir / "npy.log");

@@ -1,9 +1,11 @@
 // Scenario files for the coupling tests, written into a temporary directory: the rigidly
 // coupled pair rigid_a (mass m1, spring k1, force input F; outputs x, v, a) + rigid_b (mass
 // m2 attached rigidly, spring k2, damper c2; output F = -(m2 a + c2 v + k2 x)). Monolithic
-// model: (m1 + m2) x'' + c2 x' + (k1 + k2) x = F0 cos(w t).
+// model: (m1 + m2) x'' + c2 x' + (k1 + k2) x = F0 cos(w t). Also the mass oscillator driving
+// the crashy FMU (writeCrashScenario).
 #pragma once
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -12,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "flexflight/master/checkpoint.hpp"
 
 namespace fftest {
 
@@ -49,6 +53,36 @@ inline std::string num(double v) {
   return s.str();
 }
 
+// The start of an SSD file up to its <ssd:System name="name">, with the namespaces the scenarios
+// use.
+inline std::string ssdBegin(const std::string& name) {
+  return R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name=")" +
+         name + R"("
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:ff="http://flexflight.org/master">
+  <ssd:System name=")" +
+         name + R"(">
+)";
+}
+
+// The end of an SSD file from </ssd:System>: the default experiment from 0 to stop, with the
+// ff:Master attributes `master` (e.g. stepSize="0.1").
+inline std::string ssdEnd(double stop, const std::string& master) {
+  return R"(  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime=")" +
+         num(stop) + R"(">
+    <ssd:Annotations><ssc:Annotation type="org.flexflight.master">
+      <ff:Master )" +
+         master + R"(/>
+    </ssc:Annotation></ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+)";
+}
+
 // master: extra ff:Master attributes, e.g. {{"algorithm","implicit"},{"acceleration","aitken"}}.
 inline fs::path writeRigidScenario(const fs::path& dir, const fs::path& fmuDir, const Rigid& p,
                                    std::map<std::string, std::string> master, double stop, double step,
@@ -60,14 +94,7 @@ inline fs::path writeRigidScenario(const fs::path& dir, const fs::path& fmuDir, 
     return "<ssv:Parameter name=\"" + n + "\"><ssv:Real value=\"" + num(v) + "\"/></ssv:Parameter>\n";
   };
   std::ofstream f(dir / name);
-  f << R"(<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="rigid_pair"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    xmlns:ff="http://flexflight.org/master">
-  <ssd:System name="rigid_pair">
-    <ssd:Elements>
+  f << ssdBegin("rigid_pair") << R"(    <ssd:Elements>
       <ssd:Component name="a" source=")"
     << (fmuDir / "rigid_a.fmu").string() << R"("/>
       <ssd:Component name="b" source=")"
@@ -86,19 +113,58 @@ inline fs::path writeRigidScenario(const fs::path& dir, const fs::path& fmuDir, 
     << "<ssv:Parameter name=\"a.n_sub\"><ssv:Integer value=\"" << p.nSub << "\"/></ssv:Parameter>\n"
     << par("b.m2", p.m2) << par("b.k2", p.k2) << par("b.c2", p.c2) << R"(      </ssv:Parameters></ssv:ParameterSet>
     </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime=")"
-    << num(stop) << R"(">
-    <ssd:Annotations>
-      <ssc:Annotation type="org.flexflight.master">
-        <ff:Master stepSize=")"
-    << num(step) << '"' << m.str() << R"( outputs="a.x,a.v,a.a,b.F"/>
-      </ssc:Annotation>
-    </ssd:Annotations>
-  </ssd:DefaultExperiment>
-</ssd:SystemStructureDescription>
-)";
+)" << ssdEnd(stop, "stepSize=\"" + num(step) + '"' + m.str() + " outputs=\"a.x,a.v,a.a,b.F\"");
   return dir / name;
+}
+
+// The run the checkpoint / SIGKILL / resume tests kill and resume: the heavy pair, implicit with
+// IQN-ILS reuse (so that the master's own state matters too) and linear extrapolation, 60 s in
+// steps of 1 ms, a row every 10 ms (6001 rows), a checkpoint every 2000 steps.
+inline fs::path writeCheckpointedScenario(const fs::path& dir, const fs::path& fmuDir) {
+  const std::map<std::string, std::string> master{{"algorithm", "implicit"},   {"acceleration", "iqn-ils"},
+                                                  {"extrapolation", "linear"}, {"relTol", "1e-9"},
+                                                  {"outputInterval", "0.01"},  {"checkpointSteps", "2000"}};
+  return writeRigidScenario(dir, fmuDir, heavy(4), master, 60.0, 0.001);
+}
+
+// The checkpoint that a run of writeCheckpointedScenario, killed, left in `out`: written mid-run,
+// at a multiple of 2000 steps.
+inline flexflight::master::Checkpoint readMidRunCheckpoint(const fs::path& out) {
+  const flexflight::master::Checkpoint c =
+      flexflight::master::readCheckpoint(out / flexflight::master::kCheckpointFile);
+  EXPECT_GT(c.t, 0);
+  EXPECT_LT(c.t, 60LL * 1'000'000'000);
+  EXPECT_EQ(c.steps % 2000, 0u);
+  return c;
+}
+
+// The mass oscillator (x = cos t: m 1, k0 1, x0 1) driving the crashy FMU, which crashes in the
+// step that would pass t_fail (SIGFPE if fpe, else SIGSEGV). master: further ff:Master
+// attributes, e.g. outputs="...".
+inline fs::path writeCrashScenario(const fs::path& dir, const fs::path& fmuDir, double tFail, bool fpe, double stop,
+                                   double step, const std::string& master = "") {
+  std::ofstream f(dir / "crash.ssd");
+  f << ssdBegin("crash_run") << R"(    <ssd:Elements>
+      <ssd:Component name="oscillator" source=")"
+    << (fmuDir / "mass.fmu").string() << R"("/>
+      <ssd:Component name="buggy" source=")"
+    << (fmuDir / "crashy.fmu").string() << R"("/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="oscillator" startConnector="x" endElement="buggy" endConnector="u"/>
+    </ssd:Connections>
+    <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+      <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
+        <ssv:Parameter name="oscillator.k0"><ssv:Real value="1"/></ssv:Parameter>
+        <ssv:Parameter name="oscillator.x0"><ssv:Real value="1"/></ssv:Parameter>
+        <ssv:Parameter name="buggy.t_fail"><ssv:Real value=")"
+    << num(tFail) << R"("/></ssv:Parameter>
+        <ssv:Parameter name="buggy.discard"><ssv:Boolean value=")"
+    << (fpe ? "true" : "false") << R"("/></ssv:Parameter>
+      </ssv:Parameters></ssv:ParameterSet>
+    </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+)" << ssdEnd(stop, "stepSize=\"" + num(step) + '"' + (master.empty() ? "" : " " + master));
+  return dir / "crash.ssd";
 }
 
 // A number from summary.json: the value after "key": (first occurrence).

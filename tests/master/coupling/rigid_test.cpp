@@ -15,6 +15,7 @@
 #include "flexflight/master/results.hpp"
 #include "flexflight/master/run.hpp"
 #include "rigid_scenario.hpp"
+#include "rk4.hpp"
 
 using namespace flexflight::master;
 using fftest::Rigid;
@@ -31,11 +32,13 @@ struct RunOut {
   fs::path dir;
 };
 
-RunOut run(const Rigid& p, std::map<std::string, std::string> master, double stop, double step, bool keep = false) {
+// runScenario on `scenario`, written into the temporary directory `dir`, with the results in
+// dir/out; dir is removed afterwards unless keep.
+RunOut runIn(const fs::path& dir, const fs::path& scenario, bool keep) {
   RunOut r;
-  r.dir = fftest::tempDir();
+  r.dir = dir;
   RunOptions opt;
-  opt.scenario = fftest::writeRigidScenario(r.dir, kFmus, p, std::move(master), stop, step);
+  opt.scenario = scenario;
   opt.outDir = r.dir / "out";
   opt.plot = false;
   std::ostringstream out, err;
@@ -47,23 +50,26 @@ RunOut run(const Rigid& p, std::map<std::string, std::string> master, double sto
   return r;
 }
 
+RunOut run(const Rigid& p, std::map<std::string, std::string> master, double stop, double step, bool keep = false) {
+  const fs::path dir = fftest::tempDir();
+  return runIn(dir, fftest::writeRigidScenario(dir, kFmus, p, std::move(master), stop, step), keep);
+}
+
+// The run failed (exit 1) with every fragment in its error output.
+void expectFailure(const RunOut& r, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(r.rc, 1);
+  for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "'" << f << "' not in: " << r.err;
+}
+
 // Analytic free vibration of the monolithic model (F0 = 0, c2 = 0): x = x0 cos(W t).
 double analyticX(const Rigid& p, double t) { return p.x0 * std::cos(std::sqrt((p.k1 + p.k2) / (p.m1 + p.m2)) * t); }
 
-// rigid_a's communication step, replicated: RK4 with n_sub sub-steps of
-// m1 x'' = F0 cos(w t) - k1 x + F(tau), F(tau) = Fs + dF (tau - t).
+// rigid_a's communication step, replicated with its integrator (tests/fmus/rk4.hpp): RK4 with
+// n_sub sub-steps of m1 x'' = F0 cos(w t) - k1 x + F(tau), F(tau) = Fs + dF (tau - t).
 void stepA(const Rigid& p, double t, double h, double& x, double& v, double Fs, double dF) {
-  const double dt = h / p.nSub;
-  auto acc = [&](double tau, double xx) { return (p.F0 * std::cos(p.w * tau) - p.k1 * xx + Fs + dF * (tau - t)) / p.m1; };
-  for (int i = 0; i < p.nSub; ++i) {
-    const double s = t + i * dt;
-    const double k1x = v, k1v = acc(s, x);
-    const double k2x = v + 0.5 * dt * k1v, k2v = acc(s + 0.5 * dt, x + 0.5 * dt * k1x);
-    const double k3x = v + 0.5 * dt * k2v, k3v = acc(s + 0.5 * dt, x + 0.5 * dt * k2x);
-    const double k4x = v + dt * k3v, k4v = acc(s + dt, x + dt * k3x);
-    x += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
-    v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
+  flexflight::fmu::test::rk4(t, h, p.nSub, x, v, [&](double tau, double xx, double) {
+    return (p.F0 * std::cos(p.w * tau) - p.k1 * xx + Fs + dF * (tau - t)) / p.m1;
+  });
 }
 
 // The monolithic discrete step: the interface force F* at t + h that makes rigid_b's force
@@ -181,18 +187,17 @@ TEST(RigidPair, IterationCountsIqnIlsBelowAitkenBelowConstant) {
     double it[3];
     const char* acc[3] = {"constant", "aitken", "iqn-ils"};
     for (int k = 0; k < 3; ++k) {
-      const fs::path dir = fftest::tempDir();
-      RunOptions opt;
-      opt.scenario = fftest::writeRigidScenario(dir, kFmus, heavy(),
-                                                {{"algorithm", scheme}, {"acceleration", acc[k]}, {"relaxation", "0.2"},
-                                                 {"relTol", "1e-10"}, {"absTol", "1e-12"}, {"maxIterations", "200"}},
-                                                2.0, 0.01);
-      opt.outDir = dir / "out";
-      opt.plot = false;
-      std::ostringstream out, err;
-      ASSERT_EQ(runScenario(opt, out, err), 0) << err.str();
-      it[k] = fftest::jsonValue(opt.outDir / "summary.json", "iterationsPerStep");
-      fs::remove_all(dir);
+      const auto r = run(heavy(),
+                         {{"algorithm", scheme},
+                          {"acceleration", acc[k]},
+                          {"relaxation", "0.2"},
+                          {"relTol", "1e-10"},
+                          {"absTol", "1e-12"},
+                          {"maxIterations", "200"}},
+                         2.0, 0.01, true);
+      ASSERT_EQ(r.rc, 0) << r.err;
+      it[k] = fftest::jsonValue(r.dir / "out" / "summary.json", "iterationsPerStep");
+      fs::remove_all(r.dir);
     }
     std::printf("%s, r = 2, h = 0.01, 200 steps: iterations/step constant(0.2) %.2f, aitken %.2f, iqn-ils %.2f\n", scheme, it[0],
                 it[1], it[2]);
@@ -204,32 +209,19 @@ TEST(RigidPair, IterationCountsIqnIlsBelowAitkenBelowConstant) {
 TEST(RigidPair, NonConvergenceIsReportedWithTheGroupAndConnection) {
   const auto r = run(heavy(), {{"algorithm", "implicit"}, {"acceleration", "constant"}, {"relaxation", "0.9"}, {"maxIterations", "5"}},
                      2.0, 0.01);
-  EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("implicit coupling did not converge in the step from t = 0 s (h = 0.01 s) within maxIterations = 5"),
-            std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("group b->a: |r| = "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("largest residual on b.F -> a.F"), std::string::npos) << r.err;
+  expectFailure(r, {"implicit coupling did not converge in the step from t = 0 s (h = 0.01 s) within maxIterations = 5",
+                    "group b->a: |r| = ", "largest residual on b.F -> a.F"});
 }
 
 TEST(RigidPair, UnknownCouplingSettingIsAnErrorAtTheAnnotation) {
   const auto r = run(heavy(), {{"algorithm", "implicit"}, {"acceleration", "newton"}}, 1.0, 0.01);
-  EXPECT_EQ(r.rc, 1);
-  EXPECT_NE(r.err.find("ff:Master: acceleration=\"newton\": use constant, aitken or iqn-ils"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("rigid.ssd:"), std::string::npos) << r.err;
+  expectFailure(r, {"ff:Master: acceleration=\"newton\": use constant, aitken or iqn-ils", "rigid.ssd:"});
 }
 
 namespace {
 fs::path writePicky(const fs::path& dir, double hMax, const std::string& extra) {
   std::ofstream f(dir / "picky.ssd");
-  f << R"(<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="picky_run"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    xmlns:ff="http://flexflight.org/master">
-  <ssd:System name="picky_run">
-    <ssd:Elements><ssd:Component name="p" source=")"
+  f << fftest::ssdBegin("picky_run") << R"(    <ssd:Elements><ssd:Component name="p" source=")"
     << (kFmus / "picky.fmu").string() << R"("/></ssd:Elements>
     <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
       <ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
@@ -237,28 +229,20 @@ fs::path writePicky(const fs::path& dir, double hMax, const std::string& extra) 
     << fftest::num(hMax) << R"("/></ssv:Parameter>
       </ssv:Parameters></ssv:ParameterSet>
     </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
-  </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="1">
-    <ssd:Annotations><ssc:Annotation type="org.flexflight.master">
-      <ff:Master stepSize="0.1" )"
-    << extra << R"(/>
-    </ssc:Annotation></ssd:Annotations>
-  </ssd:DefaultExperiment>
-</ssd:SystemStructureDescription>
-)";
+)" << fftest::ssdEnd(1.0, "stepSize=\"0.1\" " + extra);
   return dir / "picky.ssd";
+}
+
+RunOut runPicky(double hMax, const std::string& extra, bool keep = false) {
+  const fs::path dir = fftest::tempDir();
+  return runIn(dir, writePicky(dir, hMax, extra), keep);
 }
 }  // namespace
 
 TEST(StepControl, DiscardIsRetriedWithHalfTheStep) {
-  const fs::path dir = fftest::tempDir();
-  RunOptions opt;
-  opt.scenario = writePicky(dir, 0.03, "");
-  opt.outDir = dir / "out";
-  opt.plot = false;
-  std::ostringstream out, err;
-  ASSERT_EQ(runScenario(opt, out, err), 0) << err.str();
-  const ResultTable t = readResultTable(opt.outDir / "results.csv");
+  const auto r = runPicky(0.03, "", true);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const ResultTable& t = r.table;
   ASSERT_EQ(t.rows.size(), 11u);  // rows stay on the 0.1 s grid
   for (std::size_t n = 0; n < t.rows.size(); ++n) {
     EXPECT_NEAR(t.rows[n][0], 0.1 * static_cast<double>(n), 1e-15);
@@ -268,37 +252,21 @@ TEST(StepControl, DiscardIsRetriedWithHalfTheStep) {
   // 4 refusals in the first 0.1 s interval (0.1, 0.05, then 0.05 after each of two successes),
   // 3 in each later one (it starts at 0.05): 4 + 9 * 3; 4 accepted steps of 0.025 s per interval.
   EXPECT_EQ(t.rows.back()[t.column("p.steps")], 40.0);
-  EXPECT_EQ(fftest::jsonValue(opt.outDir / "summary.json", "rejectedSteps"), 31.0);
-  fs::remove_all(dir);
+  EXPECT_EQ(fftest::jsonValue(r.dir / "out" / "summary.json", "rejectedSteps"), 31.0);
+  fs::remove_all(r.dir);
 }
 
 TEST(StepControl, DiscardBelowTheMinimumStepIsAClearError) {
-  const fs::path dir = fftest::tempDir();
-  RunOptions opt;
-  opt.scenario = writePicky(dir, 0.001, "minStep=\"0.01\"");
-  opt.outDir = dir / "out";
-  opt.plot = false;
-  std::ostringstream out, err;
-  EXPECT_EQ(runScenario(opt, out, err), 1);
-  EXPECT_NE(err.str().find("component 'p' at t = 0 s: fmi2DoStep returned fmi2Discard even at the minimum step 0.01 s (the step "
-                           "was halved after every fmi2Discard, from 0.1 s)"),
-            std::string::npos)
-      << err.str();
-  EXPECT_NE(err.str().find("is longer than h_max = 0.001 s"), std::string::npos) << err.str();  // the FMU's reason
-  fs::remove_all(dir);
+  const auto r = runPicky(0.001, "minStep=\"0.01\"");
+  expectFailure(r,
+                {"component 'p' at t = 0 s: fmi2DoStep returned fmi2Discard even at the minimum step 0.01 s (the step "
+                 "was halved after every fmi2Discard, from 0.1 s)",
+                 "is longer than h_max = 0.001 s"});  // the second: the FMU's reason
 }
 
 TEST(StepControl, DiscardWithoutRetryNamesTheComponent) {
-  const fs::path dir = fftest::tempDir();
-  RunOptions opt;
-  opt.scenario = writePicky(dir, 0.03, "retryDiscard=\"false\"");
-  opt.outDir = dir / "out";
-  opt.plot = false;
-  std::ostringstream out, err;
-  EXPECT_EQ(runScenario(opt, out, err), 1);
-  EXPECT_NE(err.str().find("component 'p' at t = 0 s: fmi2DoStep(h = 0.1 s) returned fmi2Discard and the step cannot be retried: "
-                           "retryDiscard is off"),
-            std::string::npos)
-      << err.str();
-  fs::remove_all(dir);
+  const auto r = runPicky(0.03, "retryDiscard=\"false\"");
+  expectFailure(r,
+                {"component 'p' at t = 0 s: fmi2DoStep(h = 0.1 s) returned fmi2Discard and the step cannot be retried: "
+                 "retryDiscard is off"});
 }

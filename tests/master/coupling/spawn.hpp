@@ -1,16 +1,21 @@
 // Running the flexflight binary from a test: spawn it with stdout and stderr into a log file,
-// wait for it, read files back. FLEXFLIGHT_BINARY is the path of the built binary.
+// wait for it (or kill it mid-run), read files back. FLEXFLIGHT_BINARY is the path of the built
+// binary.
 #pragma once
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 extern char** environ;
@@ -48,6 +53,40 @@ inline int waitExit(pid_t pid, bool* signaled = nullptr) {
   waitpid(pid, &status, 0);
   if (signaled) *signaled = WIFSIGNALED(status);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A run of `flexflight args...` that has ended: its exit code (-1 if it could not be started or
+// did not exit normally) and its log.
+struct Finished {
+  int rc = -1;
+  std::string log;
+};
+
+inline Finished runFlexflight(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  Finished r;
+  const pid_t pid = spawn(args, log);
+  if (pid <= 0) return r;
+  r.rc = waitExit(pid);
+  r.log = slurp(log);
+  return r;
+}
+
+// Starts `flexflight args...`, waits until `file` (its checkpoint) exists, 60 s at most, lets it
+// run on a little (so that rows past the checkpoint are written, which a resume must drop) and
+// kills it with SIGKILL, which no handler of the master sees. A fatal failure if the run could not
+// be started or killed or ended by itself first; call it in ASSERT_NO_FATAL_FAILURE.
+inline void killAfter(const std::vector<std::string>& args, const std::filesystem::path& file,
+                      const std::filesystem::path& log) {
+  const pid_t pid = spawn(args, log);
+  ASSERT_GT(pid, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!std::filesystem::exists(file) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  bool signaled = false;
+  waitExit(pid, &signaled);
+  ASSERT_TRUE(signaled) << "the run finished before it could be killed; make it longer\n" << slurp(log);
 }
 
 }  // namespace fftest

@@ -11,11 +11,31 @@
 
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/scenario.hpp"
+#include "mock_slave.hpp"
 
 namespace fs = std::filesystem;
 using namespace flexflight::master;
 
 namespace {
+
+// Variables as the model descriptions of tests/fmus/mass.xml and spring.xml declare them.
+std::vector<VariableDescription> massVars() {
+  using fftest::variable;
+  constexpr Variability fixed = Variability::fixed;
+  return {variable("m", 0, Causality::parameter, VarType::Real, fixed),
+          variable("x0", 3, Causality::parameter, VarType::Real, fixed),
+          variable("n_sub", 5, Causality::parameter, VarType::Integer, fixed),
+          variable("F", 6, Causality::input),
+          variable("x", 7, Causality::output),
+          variable("v", 8, Causality::output),
+          variable("count", 9, Causality::output, VarType::Integer)};
+}
+std::vector<VariableDescription> springVars() {
+  using fftest::variable;
+  return {variable("k", 0, Causality::parameter), variable("x1", 3, Causality::input),
+          variable("x2", 4, Causality::input),    variable("F1", 7, Causality::output),
+          variable("F2", 8, Causality::output),   variable("n", 9, Causality::input, VarType::Integer)};
+}
 
 class ScenarioTest : public ::testing::Test {
  protected:
@@ -52,6 +72,10 @@ class ScenarioTest : public ::testing::Test {
   }
 
   fs::path dir_;
+  // For validateScenario: the components mass1 (and mass2) of mass.fmu, spring of spring.fmu.
+  const std::vector<VariableDescription> massVars_ = massVars(), springVars_ = springVars();
+  const ComponentVariables mass1_{{"mass1", &massVars_}};
+  const ComponentVariables mass1Spring_{{"mass1", &massVars_}, {"spring", &springVars_}};
 };
 
 const char* kHead =
@@ -61,36 +85,6 @@ const char* kHead =
     "    xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n"                     // 4
     "    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n"            // 5
     "    xmlns:ff=\"http://flexflight.org/master\">\n";                                         // 6
-
-// Variables as the model descriptions of tests/fmus/mass.xml and spring.xml declare them.
-std::vector<VariableDescription> massVars() {
-  auto v = [](const char* n, unsigned vr, VarType t, Causality c) {
-    VariableDescription d;
-    d.name = n;
-    d.vr = vr;
-    d.type = t;
-    d.causality = c;
-    d.variability = c == Causality::parameter ? Variability::fixed : Variability::continuous;
-    return d;
-  };
-  return {v("m", 0, VarType::Real, Causality::parameter),      v("x0", 3, VarType::Real, Causality::parameter),
-          v("n_sub", 5, VarType::Integer, Causality::parameter), v("F", 6, VarType::Real, Causality::input),
-          v("x", 7, VarType::Real, Causality::output),           v("v", 8, VarType::Real, Causality::output),
-          v("count", 9, VarType::Integer, Causality::output)};
-}
-std::vector<VariableDescription> springVars() {
-  auto v = [](const char* n, unsigned vr, VarType t, Causality c) {
-    VariableDescription d;
-    d.name = n;
-    d.vr = vr;
-    d.type = t;
-    d.causality = c;
-    return d;
-  };
-  return {v("k", 0, VarType::Real, Causality::parameter), v("x1", 3, VarType::Real, Causality::input),
-          v("x2", 4, VarType::Real, Causality::input),    v("F1", 7, VarType::Real, Causality::output),
-          v("F2", 8, VarType::Real, Causality::output),   v("n", 9, VarType::Integer, Causality::input)};
-}
 
 // Two components and one connection; `connection` is line 12.
 std::string twoComponents(const std::string& connection) {
@@ -186,8 +180,7 @@ TEST_F(ScenarioTest, ValidScenarioParsesEverything) {
   ASSERT_EQ(sc.master.outputs.size(), 2u);
   EXPECT_EQ(sc.master.outputs[1].str(), "spring.F1");
 
-  const auto mv = massVars(), sv = springVars();
-  ComponentVariables vars{{"mass1", &mv}, {"mass2", &mv}, {"spring", &sv}};
+  const ComponentVariables vars{{"mass1", &massVars_}, {"mass2", &massVars_}, {"spring", &springVars_}};
   EXPECT_NO_THROW(validateScenario(sc, vars));
 }
 
@@ -238,37 +231,30 @@ TEST_F(ScenarioTest, UnknownComponentInConnection) {
 }
 
 TEST_F(ScenarioTest, UnknownVariableInConnection) {
-  const auto mv = massVars(), sv = springVars();
-  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
   const auto ssd = write("v.ssd", twoComponents(
       "<ssd:Connection startElement=\"mass1\" startConnector=\"position\" endElement=\"spring\" endConnector=\"x1\"/>"));
-  expectError(ssd, ssd, 12, {"mass1.position -> spring.x1", "component 'mass1' has no variable 'position'"}, &vars);
+  expectError(ssd, ssd, 12, {"mass1.position -> spring.x1", "component 'mass1' has no variable 'position'"},
+              &mass1Spring_);
 }
 
 TEST_F(ScenarioTest, TypeMismatchInConnection) {
-  const auto mv = massVars(), sv = springVars();
-  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
   const auto ssd = write("t.ssd", twoComponents(
       "<ssd:Connection startElement=\"spring\" startConnector=\"F1\" endElement=\"mass1\" endConnector=\"F\"/>"
       "<ssd:Connection startElement=\"mass1\" startConnector=\"x\" endElement=\"spring\" endConnector=\"n\"/>"));
-  expectError(ssd, ssd, 12, {"type mismatch", "mass1.x is Real", "spring.n is Integer"}, &vars);
+  expectError(ssd, ssd, 12, {"type mismatch", "mass1.x is Real", "spring.n is Integer"}, &mass1Spring_);
 }
 
 TEST_F(ScenarioTest, ConnectionToANonInput) {
-  const auto mv = massVars(), sv = springVars();
-  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
   const auto ssd = write("o.ssd", twoComponents(
       "<ssd:Connection startElement=\"mass1\" startConnector=\"x\" endElement=\"spring\" endConnector=\"F1\"/>"));
-  expectError(ssd, ssd, 12, {"spring.F1 is an output, not an input"}, &vars);
+  expectError(ssd, ssd, 12, {"spring.F1 is an output, not an input"}, &mass1Spring_);
 }
 
 TEST_F(ScenarioTest, InputConnectedTwice) {
-  const auto mv = massVars(), sv = springVars();
-  ComponentVariables vars{{"mass1", &mv}, {"spring", &sv}};
   const auto ssd = write("d.ssd", twoComponents(
       "<ssd:Connection startElement=\"spring\" startConnector=\"F1\" endElement=\"mass1\" endConnector=\"F\"/>\n"
       "      <ssd:Connection startElement=\"spring\" startConnector=\"F2\" endElement=\"mass1\" endConnector=\"F\"/>"));
-  expectError(ssd, ssd, 13, {"input mass1.F is already connected at line 12"}, &vars);
+  expectError(ssd, ssd, 13, {"input mass1.F is already connected at line 12"}, &mass1Spring_);
 }
 
 TEST_F(ScenarioTest, ParameterBindingToUnknownVariable) {
@@ -287,39 +273,28 @@ TEST_F(ScenarioTest, ParameterBindingToUnknownVariable) {
       "      </ssd:ParameterBindings></ssd:Component></ssd:Elements>\n"
       "  </ssd:System>\n"
       "</ssd:SystemStructureDescription>\n");
-  const auto mv = massVars();
-  ComponentVariables vars{{"mass1", &mv}};
-  expectError(ssd, ssv, 5, {"parameter binding 'mass'", "component 'mass1' has no variable 'mass'"}, &vars);
+  expectError(ssd, ssv, 5, {"parameter binding 'mass'", "component 'mass1' has no variable 'mass'"}, &mass1_);
 }
 
 TEST_F(ScenarioTest, ParameterBindingTypeAndCausality) {
-  const auto ssd = write("pt.ssd", std::string(kHead) +
-      "  <ssd:System name=\"root\">\n"                                                              // 7
-      "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"                      // 8
-      "      <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>\n"                  // 9
-      "        <ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>\n"                     // 10
-      "          <ssv:Parameter name=\"n_sub\"><ssv:Real value=\"2.5\"/></ssv:Parameter>\n"         // 11
-      "        </ssv:Parameters></ssv:ParameterSet>\n"
-      "      </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n"
-      "    </ssd:Component></ssd:Elements>\n"
-      "  </ssd:System>\n"
-      "</ssd:SystemStructureDescription>\n");
-  const auto mv = massVars();
-  ComponentVariables vars{{"mass1", &mv}};
-  expectError(ssd, ssd, 11, {"mass1.n_sub", "ssv:Real", "Integer"}, &vars);
-
-  const auto ssd2 = write("pc.ssd", std::string(kHead) +
-      "  <ssd:System name=\"root\">\n"
-      "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"
-      "      <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>\n"
-      "        <ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>\n"
-      "          <ssv:Parameter name=\"x\"><ssv:Real value=\"2.5\"/></ssv:Parameter>\n"  // 11
-      "        </ssv:Parameters></ssv:ParameterSet>\n"
-      "      </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n"
-      "    </ssd:Component></ssd:Elements>\n"
-      "  </ssd:System>\n"
-      "</ssd:SystemStructureDescription>\n");
-  expectError(ssd2, ssd2, 11, {"mass1.x", "output", "only parameters and inputs"}, &vars);
+  // mass1 with one inline parameter binding, on line 11.
+  auto withParameter = [&](const std::string& name, const std::string& parameter) {
+    return write(name, std::string(kHead) +
+        "  <ssd:System name=\"root\">\n"                                                              // 7
+        "    <ssd:Elements><ssd:Component name=\"mass1\" source=\"mass.fmu\">\n"                      // 8
+        "      <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>\n"                  // 9
+        "        <ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>\n"                     // 10
+        "          " + parameter + "\n"                                                               // 11
+        "        </ssv:Parameters></ssv:ParameterSet>\n"
+        "      </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n"
+        "    </ssd:Component></ssd:Elements>\n"
+        "  </ssd:System>\n"
+        "</ssd:SystemStructureDescription>\n");
+  };
+  const auto ssd = withParameter("pt.ssd", "<ssv:Parameter name=\"n_sub\"><ssv:Real value=\"2.5\"/></ssv:Parameter>");
+  expectError(ssd, ssd, 11, {"mass1.n_sub", "ssv:Real", "Integer"}, &mass1_);
+  const auto ssd2 = withParameter("pc.ssd", "<ssv:Parameter name=\"x\"><ssv:Real value=\"2.5\"/></ssv:Parameter>");
+  expectError(ssd2, ssd2, 11, {"mass1.x", "output", "only parameters and inputs"}, &mass1_);
 }
 
 TEST_F(ScenarioTest, MasterAnnotationErrors) {
@@ -343,7 +318,5 @@ TEST_F(ScenarioTest, MasterAnnotationErrors) {
   const auto d = withMaster("d.ssd", "<ff:Master stepSize=\"-0.1\"/>");
   expectError(d, d, 12, {"stepSize=-0.1 must be > 0"});
   const auto e = withMaster("e.ssd", "<ff:Master outputs=\"mass1.x,mass1.speed\"/>");
-  const auto mv = massVars();
-  ComponentVariables vars{{"mass1", &mv}};
-  expectError(e, e, 12, {"mass1.speed", "no variable 'speed'"}, &vars);
+  expectError(e, e, 12, {"mass1.speed", "no variable 'speed'"}, &mass1_);
 }

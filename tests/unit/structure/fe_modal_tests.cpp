@@ -35,6 +35,22 @@ Eigen::MatrixXd freeRows(const Eigen::MatrixXd& phi, const Assembly& a) {
   for (int i = 0; i < a.nFree(); ++i) X.row(i) = phi.row(a.global_index[i]);
   return X;
 }
+
+// The first x-z bending modes of r are Euler-Bernoulli's for the eigenvalues betaL, to kTol (a
+// fatal failure if r has fewer).
+void expectBendingXZ(const ModalResult& r, const BeamProps& p, const std::vector<double>& betaL) {
+  const auto w = omegasOf(r, Kind::BendXZ, p.L);
+  ASSERT_GE(w.size(), betaL.size());
+  for (std::size_t k = 0; k < betaL.size(); ++k)
+    EXPECT_LT(relErr(w[k], p.omegaXZ(betaL[k])), kTol) << "x-z mode " << k + 1;
+}
+
+// The elastic modes of r (n of them) are mass-normalised and M-orthogonal to the rigid ones.
+void expectMassOrthonormal(const ModalResult& r, const Assembly& a, int n) {
+  const Eigen::MatrixXd X = freeRows(r.phi, a), R = freeRows(r.rigid_phi, a);
+  EXPECT_LT((X.transpose() * (a.M * X) - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((R.transpose() * (a.M * X)).cwiseAbs().maxCoeff(), 1e-10);
+}
 }  // namespace
 
 TEST(BeamModes, CantileverBendingMatchesEulerBernoulli) {
@@ -44,12 +60,10 @@ TEST(BeamModes, CantileverBendingMatchesEulerBernoulli) {
   const ModalResult r = modalAnalysis(m, {16});
   EXPECT_FALSE(r.sparse);
   EXPECT_EQ(r.rigid_phi.cols(), 0);
-  const double betaL[] = {1.8751, 4.6941, 7.8548, 10.9955};
-  const auto wxz = omegasOf(r, Kind::BendXZ, p.L);
+  const std::vector<double> betaL = {1.8751, 4.6941, 7.8548, 10.9955};
+  ASSERT_NO_FATAL_FAILURE(expectBendingXZ(r, p, betaL));
   const auto wxy = omegasOf(r, Kind::BendXY, p.L);
-  ASSERT_GE(wxz.size(), 4u);
   ASSERT_GE(wxy.size(), 2u);
-  for (int k = 0; k < 4; ++k) EXPECT_LT(relErr(wxz[k], p.omegaXZ(betaL[k])), kTol) << "x-z mode " << k + 1;
   for (int k = 0; k < 2; ++k) EXPECT_LT(relErr(wxy[k], p.omegaXY(betaL[k])), kTol) << "x-y mode " << k + 1;
 }
 
@@ -59,10 +73,7 @@ TEST(BeamModes, LumpedMassCantileverConverges) {
   m.mass_lumping = MassLumping::Lumped;
   m.clamp(0);
   const ModalResult r = modalAnalysis(m, {6, 1.0, ModeNormalization::Mass, 400, true});
-  const auto w = omegasOf(r, Kind::BendXZ, p.L);
-  ASSERT_GE(w.size(), 2u);
-  EXPECT_LT(relErr(w[0], p.omegaXZ(1.8751)), kTol);
-  EXPECT_LT(relErr(w[1], p.omegaXZ(4.6941)), kTol);
+  expectBendingXZ(r, p, {1.8751, 4.6941});
 }
 
 TEST(BeamModes, FreeFreeSeparatesSixRigidModes) {
@@ -70,16 +81,12 @@ TEST(BeamModes, FreeFreeSeparatesSixRigidModes) {
   FeModel m = makeBeam(p, 20);
   const ModalResult r = modalAnalysis(m, {8});
   ASSERT_EQ(r.rigid_phi.cols(), 6);
-  const auto w = omegasOf(r, Kind::BendXZ, p.L);
-  ASSERT_GE(w.size(), 2u);
-  EXPECT_LT(relErr(w[0], p.omegaXZ(4.7300)), kTol);
-  EXPECT_LT(relErr(w[1], p.omegaXZ(7.8532)), kTol);
+  ASSERT_NO_FATAL_FAILURE(expectBendingXZ(r, p, {4.7300, 7.8532}));
   for (int k = 0; k < 6; ++k) EXPECT_LT(std::abs(r.rigid_omega2(k)), 1e-6 * r.omega2(0));
   // Elastic modes M-orthogonal to the rigid ones, all mass-normalised.
   const Assembly a = assemble(m);
-  const Eigen::MatrixXd X = freeRows(r.phi, a), R = freeRows(r.rigid_phi, a);
-  EXPECT_LT((R.transpose() * (a.M * X)).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_LT((X.transpose() * (a.M * X) - Eigen::MatrixXd::Identity(8, 8)).cwiseAbs().maxCoeff(), 1e-10);
+  expectMassOrthonormal(r, a, 8);
+  const Eigen::MatrixXd R = freeRows(r.rigid_phi, a);
   EXPECT_LT((R.transpose() * (a.M * R) - Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff(), 1e-10);
 }
 
@@ -91,10 +98,7 @@ TEST(BeamModes, SparseShiftInvertAgreesWithDense) {
   ASSERT_TRUE(s.sparse);
   ASSERT_EQ(s.rigid_phi.cols(), 6);
   for (int k = 0; k < 10; ++k) EXPECT_LT(relErr(s.omega2(k), d.omega2(k)), 1e-9) << "mode " << k + 1;
-  const Assembly a = assemble(m);
-  const Eigen::MatrixXd X = freeRows(s.phi, a), R = freeRows(s.rigid_phi, a);
-  EXPECT_LT((X.transpose() * (a.M * X) - Eigen::MatrixXd::Identity(10, 10)).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_LT((R.transpose() * (a.M * X)).cwiseAbs().maxCoeff(), 1e-10);
+  expectMassOrthonormal(s, assemble(m), 10);
   // Clamped model: no shift needed.
   m.clamp(0);
   const ModalResult c = modalAnalysis(m, {6, 1.0, ModeNormalization::Mass, 400, true});
@@ -109,10 +113,7 @@ TEST(BeamModes, PinnedFreeHasThreeMechanisms) {
   m.pin(0);
   const ModalResult r = modalAnalysis(m, {10});
   EXPECT_EQ(r.rigid_phi.cols(), 3);
-  const auto w = omegasOf(r, Kind::BendXZ, p.L);
-  ASSERT_GE(w.size(), 2u);
-  EXPECT_LT(relErr(w[0], p.omegaXZ(3.9266)), kTol);
-  EXPECT_LT(relErr(w[1], p.omegaXZ(7.0686)), kTol);
+  expectBendingXZ(r, p, {3.9266, 7.0686});
 }
 
 TEST(BeamModes, PlanarPinnedFreeHasOneMechanism) {
@@ -212,9 +213,7 @@ TEST(BeamModes, TipMassAndTipInertia) {
   // Cantilever with tip mass: 1 + cos cosh + mu x (cos sinh - sin cosh) = 0, x = beta L.
   const double mu = Mt / mb;
   const double x = bisect([&](double b) { return 1 + std::cos(b) * std::cosh(b) + mu * b * (std::cos(b) * std::sinh(b) - std::sin(b) * std::cosh(b)); }, 0.5, 1.8751);
-  const auto w = omegasOf(r, Kind::BendXZ, p.L);
-  ASSERT_GE(w.size(), 1u);
-  EXPECT_LT(relErr(w[0], p.omegaXZ(x)), kTol);
+  ASSERT_NO_FATAL_FAILURE(expectBendingXZ(r, p, {x}));
   // Clamped shaft with tip disc: (kL) tan(kL) = I_shaft / J_tip.
   const double kl = bisect([&](double z) { return z * std::tan(z) - Ip / Jt; }, 1e-6, M_PI / 2 - 1e-6);
   const auto wt = omegasOf(r, Kind::Torsion, p.L);
