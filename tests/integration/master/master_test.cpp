@@ -17,6 +17,7 @@
 
 #include "flexflight/master/results.hpp"
 #include "flexflight/master/run.hpp"
+#include "coupling/spawn.hpp"
 
 namespace fs = std::filesystem;
 using namespace flexflight::master;
@@ -179,10 +180,7 @@ TEST(MasterCli, UsageErrorsExitWith2) {
 TEST(MasterCli, ScenarioErrorIsOneLineWithFileAndLine) {
   const fs::path dir = tempDir();
   // The oscillator with one connection redirected to a parameter of the spring.
-  std::ifstream in(kData / "oscillator.ssd");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = fftest::slurp(kData / "oscillator.ssd");
   const std::string from = "endElement=\"spring\" endConnector=\"v2\"";
   const auto pos = s.find(from);
   ASSERT_NE(pos, std::string::npos);
@@ -202,10 +200,7 @@ TEST(MasterCli, ScenarioErrorIsOneLineWithFileAndLine) {
 // result column is refused before anything runs, naming it and listing the columns.
 TEST(Plot, ChosenSignalsAreThePanelsAndUnknownOnesAreRefused) {
   const fs::path dir = tempDir();
-  std::ifstream in(kData / "oscillator.ssd");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  const std::string s = fftest::slurp(kData / "oscillator.ssd");
   const std::string master = "<ff:Master ";
   const auto pos = s.find(master);
   ASSERT_NE(pos, std::string::npos);
