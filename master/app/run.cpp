@@ -40,34 +40,6 @@ fs::path plotScript() {
   return fs::path(FLEXFLIGHT_SOURCE_DIR) / "scripts" / "plot_csv.py";
 }
 
-// Runs `python plot_csv.py CSV PNG [SIGNAL ...]`; returns its exit status (127: could not start).
-int spawnPlot(std::string python, const fs::path& script, const fs::path& csv, const fs::path& png,
-              std::vector<std::string> signals, bool quiet) {
-  std::string s = script.string(), c = csv.string(), p = png.string();
-  std::vector<char*> argv{python.data(), s.data(), c.data(), p.data()};
-  for (auto& g : signals) argv.push_back(g.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet) posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int started = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) return 127;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return 127;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-}
-
-// python3 from PATH first; if it lacks matplotlib (exit 3: e.g. a pyenv interpreter), the
-// system's /usr/bin/python3, where Debian's python3-matplotlib lives.
-int runPlot(const fs::path& script, const fs::path& csv, const fs::path& png, const std::vector<std::string>& signals) {
-  const bool fallback = fs::exists("/usr/bin/python3");
-  int rc = spawnPlot("python3", script, csv, png, signals, fallback);
-  if ((rc == 3 || rc == 127) && fallback) rc = spawnPlot("/usr/bin/python3", script, csv, png, signals, false);
-  return rc;
-}
-
 std::string seconds(double t) {
   std::ostringstream s;
   s << std::setprecision(10) << t << " s";
@@ -287,6 +259,32 @@ RunOptions fromRecord(const std::map<std::string, std::string>& m, const RunOpti
 }
 
 }  // namespace
+
+int runPython(const std::vector<std::string>& args) {
+  auto spawn = [&](std::string python, bool quiet) {
+    std::vector<std::string> a{python};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    if (quiet) posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int started = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (started != 0) return 127;
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0) return 127;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  };
+  // python3 from PATH first; if it lacks matplotlib (exit 3: e.g. a pyenv interpreter), the
+  // system's /usr/bin/python3, where Debian's python3-matplotlib lives.
+  const bool fallback = fs::exists("/usr/bin/python3");
+  int rc = spawn("python3", fallback);
+  if ((rc == 3 || rc == 127) && fallback) rc = spawn("/usr/bin/python3", false);
+  return rc;
+}
 
 int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& err) {
   std::vector<std::unique_ptr<FmuSlave>> slaves;
@@ -562,7 +560,9 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
         out << "plot skipped: " << script.string() << " not found (set FLEXFLIGHT_PLOT_SCRIPT)\n";
       } else {
         out.flush();  // the script writes to the same terminal
-        const int rc = runPlot(script, csvPath, png, plotSignals);
+        std::vector<std::string> args{script.string(), csvPath.string(), png.string()};
+        args.insert(args.end(), plotSignals.begin(), plotSignals.end());
+        const int rc = runPython(args);
         if (rc == 0) out << "plot: " << png.string() << "\n";
         else if (rc == 127) out << "plot skipped: python3 not found\n";
         else out << "plot skipped: " << script.string() << " failed (exit " << rc << "; is python3-matplotlib installed?)\n";

@@ -1,10 +1,6 @@
 // `flexflight flutter`: config reader, bracketing/Illinois search, scenario evaluator, outputs.
 #include "flexflight/master/flutter.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -19,7 +15,6 @@
 #include "flexflight/master/error.hpp"
 #include "flexflight/master/run.hpp"
 
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -64,31 +59,6 @@ std::vector<std::string> list(const std::string& v) {
   while (std::getline(in, item, ','))
     if (!trim(item).empty()) out.push_back(trim(item));
   return out;
-}
-
-// A python3 with matplotlib: PATH first, then the system's (where Debian's package lives).
-int runPython(const std::vector<std::string>& args) {
-  auto spawn = [&](std::string python, bool quiet) {
-    std::vector<std::string> a{python};
-    a.insert(a.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    if (quiet) posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = 0;
-    const int started = posix_spawnp(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (started != 0) return 127;
-    int status = 0;
-    if (waitpid(pid, &status, 0) < 0) return 127;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  };
-  const bool fallback = fs::exists("/usr/bin/python3");
-  int rc = spawn("python3", fallback);
-  if ((rc == 3 || rc == 127) && fallback) rc = spawn("/usr/bin/python3", false);
-  return rc;
 }
 
 }  // namespace

@@ -34,6 +34,7 @@
 namespace flexflight::master {
 
 enum class ResultFormat { csv, npy };
+inline constexpr char kNpyMagic[] = "\x93NUMPY";  // the first 6 bytes of an .npy file
 const char* extension(ResultFormat);  // ".csv", ".npy"
 // "csv" | "npy"; nullopt otherwise.
 std::optional<ResultFormat> parseResultFormat(const std::string&);

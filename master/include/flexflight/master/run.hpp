@@ -81,4 +81,9 @@ struct RunOptions {
 // plot) are used: everything else comes from outDir/checkpoint.ffc.
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err);
 
+// Runs a plotting script: `python3 ARGS...` with python3 from PATH, then /usr/bin/python3 if the
+// first is missing or lacks matplotlib (the scripts exit 3 then); returns the exit status (127:
+// no python3 could be started).
+int runPython(const std::vector<std::string>& args);
+
 }  // namespace flexflight::master
