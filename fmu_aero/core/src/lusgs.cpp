@@ -121,14 +121,16 @@ Solver::SteadyResult Solver::solveSteady(int max_iter, double orders,
   double cfl = opt_.cfl, cap = opt_.cfl_max;
   for (int it = 0; it <= max_iter; ++it) {
     computeResidual(U_.data(), R_.data());
-    const double res = residualNorm(R_);
+    out.norms = residualNorms(R_);
+    const double res = out.norms.max;
     if (!std::isfinite(res))
-      throw std::runtime_error("steady solve: residual is not finite at iteration " + std::to_string(it) +
-                               "; lower the CFL (cfl=" + std::to_string(cfl) + ")");
+      throw std::runtime_error("steady solve, iteration " + std::to_string(it) + ": " + nonFiniteResidual(R_) +
+                               " (a non-physical state there means the CFL is too large: cfl=" + std::to_string(cfl) +
+                               ")");
     if (it == 0) out.residual0 = res;
     out.residual = res;
     out.iterations = it;
-    if (monitor) monitor({it, time_, res, cfl});
+    if (monitor) monitor({it, time_, res, cfl, out.norms.rms});
     if (res <= out.residual0 * std::pow(10.0, -orders) || res == 0) {
       out.converged = true;
       break;
@@ -180,10 +182,12 @@ Solver::StepResult Solver::step(double dt, int max_inner, double orders) {
         const int a = 5 * i + q;
         Rt_[a] = R_[a] + (c0 * V1[i] * U_[a] - c1 * vol_n_[i] * U_n_[a] + c2 * vol_nm1_[i] * U_nm1_[a]) / dt;
       }
-    const double res = residualNorm(Rt_);
+    out.norms = residualNorms(Rt_);
+    const double res = out.norms.max;
     if (!std::isfinite(res))
-      throw std::runtime_error("unsteady step at t=" + std::to_string(time_) +
-                               ": residual is not finite; reduce dt or cfl_inner");
+      throw std::runtime_error("unsteady step at t=" + std::to_string(time_) + ", inner iteration " +
+                               std::to_string(k) + ": " + nonFiniteResidual(Rt_) +
+                               " (a non-physical state there means dt or cfl_inner is too large)");
     if (k == 0) out.residual0 = res;
     out.residual = res;
     out.inner = k;

@@ -1,7 +1,10 @@
 // Solver set-up, spatial residual (gradients, limiter, edge fluxes, boundary fluxes).
 #include "flexflight/aero/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace flexflight::aero {
@@ -40,6 +43,7 @@ Solver::Solver(Mesh mesh, const SolverOptions& opt, const FreeStream& inf)
   dual_ = buildDualMesh(mesh_, dopt);
   fpar_.gamma = opt.gamma;
   fpar_.entropy_fix = opt.entropy_fix;
+  fpar_.M_cutoff = opt.ausm_mach_cutoff;
   const double c_inf = std::sqrt(opt.gamma * inf.p / inf.rho);
   fpar_.M_inf = std::sqrt(inf.V[0] * inf.V[0] + inf.V[1] * inf.V[1] + inf.V[2] * inf.V[2]) / c_inf;
   W_inf_[0] = inf.rho;
@@ -404,13 +408,44 @@ const std::vector<double>& Solver::residual() {
   return R_;
 }
 
-double Solver::residualNorm(const std::vector<double>& R) const {
-  double s = 0;
+ResidualNorms Solver::residualNorms(const std::vector<double>& R) const {
+  double s[5] = {0, 0, 0, 0, 0};
   for (int i = 0; i < dual_.n_nodes; ++i) {
-    const double r = R[5 * i] / dual_.volume[i];
-    s += r * r;
+    const double v = 1.0 / dual_.volume[i];
+    for (int k = 0; k < 5; ++k) {
+      const double r = R[5 * i + k] * v;
+      s[k] += r * r;
+    }
   }
-  return std::sqrt(s / dual_.n_nodes);
+  const double c_inf = std::sqrt(opt_.gamma * inf_.p / inf_.rho);
+  const double ref[5] = {inf_.rho, inf_.rho * c_inf, inf_.rho * c_inf, inf_.rho * c_inf, inf_.rho * c_inf * c_inf};
+  ResidualNorms out;
+  bool finite = true;
+  for (int k = 0; k < 5; ++k) {
+    out.rms[k] = std::sqrt(s[k] / dual_.n_nodes);
+    finite = finite && std::isfinite(out.rms[k]);
+    out.max = std::max(out.max, out.rms[k] / ref[k]);
+  }
+  // std::max drops a NaN; a non-finite residual must never look converged.
+  if (!finite) out.max = std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
+std::string Solver::nonFiniteResidual(const std::vector<double>& R) const {
+  for (int i = 0; i < dual_.n_nodes; ++i)
+    for (int k = 0; k < 5; ++k)
+      if (!std::isfinite(R[5 * i + k])) {
+        double W[5];
+        primitive(i, W);
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "residual of equation %d is not finite at node %ld (x = %g, %g, %g; rho = %g, "
+                      "V = %g, %g, %g, p = %g)",
+                      k, static_cast<long>(mesh_.node_tag[i]), dual_.xyz[3 * i], dual_.xyz[3 * i + 1],
+                      dual_.xyz[3 * i + 2], W[0], W[1], W[2], W[3], W[4]);
+        return buf;
+      }
+  return "residual is not finite";
 }
 
 }  // namespace flexflight::aero

@@ -52,7 +52,8 @@ add_executable(aero_unit_tests
 add_executable(aero_flow_tests
   test_wedge.cpp
   test_unsteady.cpp
-  test_conservation.cpp)
+  test_conservation.cpp
+  test_rest.cpp)
 foreach(t aero_unit_tests aero_flow_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)

@@ -70,3 +70,24 @@ TEST(AeroFlux, StationaryContactIsExact) {
     EXPECT_NEAR(F[4], 0.0, 1e-14);
   }
 }
+
+TEST(AeroFlux, AusmPlusUpAtRestWithZeroReferenceMach) {
+  // Wind-off start: M_inf = 0 made f_a = 0 and the pressure-diffusion term 0/0 = NaN; the
+  // cut-off M_co bounds the reference Mach number. A uniform state at rest passes p S only; a
+  // pressure jump at rest drives mass from high to low pressure and stays finite.
+  FluxParams par;
+  par.M_inf = 0.0;
+  const double W[5] = {1.2, 0, 0, 0, 1e5};
+  double F[5];
+  ausmPlusUpFlux(W, W, kS, 0.0, par, F);
+  EXPECT_EQ(F[0], 0.0);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(F[1 + k], 1e5 * kS[k], 1e-9);
+  EXPECT_EQ(F[4], 0.0);
+  const double WR[5] = {1.2, 0, 0, 0, 0.9e5};
+  ausmPlusUpFlux(W, WR, kS, 0.0, par, F);
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(std::isfinite(F[k])) << k;
+  EXPECT_GT(F[0], 0.0);
+  par.M_cutoff = 0.0;  // the unguarded scheme (what the cut-off prevents)
+  ausmPlusUpFlux(W, W, kS, 0.0, par, F);
+  EXPECT_TRUE(std::isnan(F[0]));
+}

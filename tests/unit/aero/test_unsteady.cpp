@@ -63,8 +63,9 @@ struct Riemann {
   }
 };
 
-Solver tube(const std::string& mesh, int order, bool limiter, int threads = 1) {
+Solver tube(const std::string& mesh, int order, bool limiter, int threads = 1, FluxScheme flux = FluxScheme::Roe) {
   SolverOptions opt;
+  opt.flux = flux;
   opt.order = order;
   opt.limiter = limiter;
   opt.threads = threads;
@@ -77,8 +78,9 @@ Solver tube(const std::string& mesh, int order, bool limiter, int threads = 1) {
   return s;
 }
 
-double sodL1(int N, int order) {
-  Solver s = tube("tube_" + std::to_string(N) + ".msh", order, true);
+// The free stream is at rest (M_inf = 0): the flow starts from rest.
+double sodL1(int N, int order, FluxScheme flux = FluxScheme::Roe) {
+  Solver s = tube("tube_" + std::to_string(N) + ".msh", order, true, 1, flux);
   s.initialize([](const Vec3& x, double* W) {
     const bool left = x[0] < 0.5;
     W[0] = left ? 1.0 : 0.125;
@@ -124,6 +126,14 @@ TEST(AeroSod, FirstOrderConvergesAndIsLessAccurate) {
   EXPECT_LT(e100, e50);
   EXPECT_GT(std::log2(e50 / e100), 0.4);
   EXPECT_GT(e100, sodL1(100, 2));
+}
+
+TEST(AeroSod, AusmPlusUpStartsFromRest) {
+  // Both states at rest and a free stream at rest (M_inf = 0): AUSM+-up gave NaN at the first
+  // residual before the cut-off reference Mach number; now it resolves the tube like Roe.
+  const double e_ausm = sodL1(100, 2, FluxScheme::AusmPlusUp), e_roe = sodL1(100, 2);
+  std::printf("Sod N=100, 2nd order: L1(rho) AUSM+-up %.4e, Roe %.4e\n", e_ausm, e_roe);
+  EXPECT_NEAR(e_ausm, e_roe, 0.2 * e_roe);
 }
 
 namespace {

@@ -14,6 +14,9 @@ struct FluxParams {
   double gamma = 1.4;
   double entropy_fix = 0.1;  ///< Harten's delta as a fraction of the Roe-averaged sound speed
   double M_inf = 0.5;        ///< reference Mach number of AUSM+-up's low-Mach scaling
+  /// Cut-off of that reference Mach number: f_a -> 0 as M_inf -> 0 (flow at rest, wind-off
+  /// start) divides the pressure-diffusion term by zero, so M_inf is bounded below by M_co.
+  double M_cutoff = 0.1;
 };
 
 /// Physical flux F(W).S relative to the moving face (contravariant velocity V.S - vg_n).
@@ -72,7 +75,7 @@ inline void roeFlux(const double* WL, const double* WR, const double* S, double 
   for (int k = 0; k < 5; ++k) F[k] = 0.5 * (FL[k] + FR[k]) - 0.5 * A * D[k];
 }
 
-/// AUSM+-up (Liou 2006), all-speed form with the M_inf-based scaling f_a.
+/// AUSM+-up (Liou 2006), all-speed form with the scaling f_a based on max(M_inf, M_cutoff).
 inline void ausmPlusUpFlux(const double* WL, const double* WR, const double* S, double vg_n,
                            const FluxParams& par, double* F) {
   constexpr double Kp = 0.25, Ku = 0.75, sigma = 1.0, beta = 1.0 / 8.0;
@@ -89,7 +92,8 @@ inline void ausmPlusUpFlux(const double* WL, const double* WR, const double* S, 
   const double a = std::min(cL, cR);
   const double ML = qL / a, MR = qR / a;
   const double Mbar2 = 0.5 * (qL * qL + qR * qR) / (a * a);
-  const double M02 = std::min(1.0, std::max(Mbar2, par.M_inf * par.M_inf));
+  const double M_ref = std::max(par.M_inf, par.M_cutoff);
+  const double M02 = std::min(1.0, std::max(Mbar2, M_ref * M_ref));
   const double M0 = std::sqrt(M02);
   const double fa = M0 * (2 - M0);
   const double alpha = 3.0 / 16.0 * (-4 + 5 * fa * fa);

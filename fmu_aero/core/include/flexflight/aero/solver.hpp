@@ -4,6 +4,7 @@
 // conditions, LU-SGS in pseudo time for steady runs and for the inner iterations of dual
 // time stepping (BDF2 in physical time). Grid-velocity fluxes and volumes at three time
 // levels are carried so that the moving-grid (ALE) part only has to supply them.
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ struct SolverOptions {
   double gamma = 1.4;
   FluxScheme flux = FluxScheme::Roe;
   double entropy_fix = 0.1;
+  double ausm_mach_cutoff = 0.1;  ///< lower bound of AUSM+-up's reference Mach number (M_inf = 0 at rest)
   int order = 2;              ///< 1: first order; 2: MUSCL with least-squares gradients
   bool limiter = true;        ///< Venkatakrishnan limiter (second order only)
   double venkat_K = 5.0;
@@ -61,12 +63,24 @@ struct SolverOptions {
   int sweep_blocks = 16;  ///< number of blocks of SweepParallel::Blocks (fixed, not the thread count)
 };
 
+/// Norms of a residual vector (5 per node, per control volume).
+struct ResidualNorms {
+  /// RMS over the nodes of each equation's residual per unit volume: mass [kg/(m^3 s)],
+  /// momentum x, y, z [kg/(m^2 s^2)], energy [W/m^3].
+  std::array<double, 5> rms{};
+  /// max_k rms[k] / ref_k with ref = rho_inf, rho_inf c_inf (x3), rho_inf c_inf^2: every
+  /// equation in the same unit [1/s] (c_inf, not |V_inf|, so that it holds at rest). The
+  /// convergence tests of solveSteady and step use this norm.
+  double max = 0;
+};
+
 /// Convergence record of one pseudo-time or physical-time iteration.
 struct IterationRecord {
   int iteration = 0;
   double time = 0;
-  double residual = 0;  ///< RMS of the density residual per unit volume [kg/(m^3 s)]
+  double residual = 0;  ///< ResidualNorms::max [1/s]
   double cfl = 0;
+  std::array<double, 5> residuals{};  ///< ResidualNorms::rms, every equation
 };
 
 struct Loads {
@@ -90,11 +104,12 @@ class Solver {
 
   struct SteadyResult {
     int iterations = 0;
-    double residual0 = 0, residual = 0;
+    double residual0 = 0, residual = 0;  ///< ResidualNorms::max, first and last
+    ResidualNorms norms;                 ///< every equation, last iteration
     bool converged = false;
   };
-  /// Local pseudo-time stepping with LU-SGS and CFL ramping until the residual falls by
-  /// `orders` decades or max_iter iterations.
+  /// Local pseudo-time stepping with LU-SGS and CFL ramping until the residual
+  /// (ResidualNorms::max) falls by `orders` decades or max_iter iterations.
   SteadyResult solveSteady(int max_iter, double orders,
                            const std::function<void(const IterationRecord&)>& monitor = {});
 
@@ -102,7 +117,8 @@ class Solver {
   void startUnsteady(double t0 = 0);
   struct StepResult {
     int inner = 0;
-    double residual0 = 0, residual = 0;
+    double residual0 = 0, residual = 0;  ///< ResidualNorms::max of the unsteady residual
+    ResidualNorms norms;                 ///< every equation, last inner iteration
   };
   /// One physical step of dual time stepping (BDF1 on the first step, variable-step BDF2
   /// afterwards); inner LU-SGS iterations until the unsteady residual falls by `orders`
@@ -116,7 +132,7 @@ class Solver {
 
   /// Residual of the spatial operator at the current state (5 per node, per control volume).
   const std::vector<double>& residual();
-  double residualNorm(const std::vector<double>& R) const;
+  ResidualNorms residualNorms(const std::vector<double>& R) const;
 
   Loads loads(const std::vector<std::string>& markers, const Vec3& ref_point, double p_ref) const;
 
@@ -152,6 +168,8 @@ class Solver {
   void boundaryFlux(int bv, const double* W, double* F, double& lambda) const;
   /// LU-SGS sweeps: solves (D + L + U) dU = -R with D = V/dtau + omega/2 sum(lambda) + diag_extra*V.
   void lusgs(double cfl, const double* R, double diag_extra);
+  /// Message naming the first node whose residual is not finite, with its position and state.
+  std::string nonFiniteResidual(const std::vector<double>& R) const;
   bool applyUpdate();
 
   Mesh mesh_;
