@@ -27,6 +27,7 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(fmi2)
+add_subdirectory(modal)
 add_subdirectory(fmu_flight)
 add_subdirectory(fmu_structure)
 add_subdirectory(fmu_aero)

@@ -36,9 +36,9 @@
     <ScalarVariable name="n_substeps" valueReference="7" causality="parameter" variability="fixed" description="RK4 sub-steps per doStep"><Integer start="10"/></ScalarVariable>
     <ScalarVariable name="rtol" valueReference="8" causality="parameter" variability="fixed" description="BDF relative tolerance"><Real start="1e-8"/></ScalarVariable>
     <ScalarVariable name="atol" valueReference="9" causality="parameter" variability="fixed" description="BDF absolute tolerance on eta and eta_dot"><Real start="1e-12"/></ScalarVariable>
-    <ScalarVariable name="origin.x" valueReference="10" causality="parameter" variability="fixed" description="O_b in the model file's frame (x); nodes are taken relative to it"><Real start="0" unit="m"/></ScalarVariable>
-    <ScalarVariable name="origin.y" valueReference="11" causality="parameter" variability="fixed" description="O_b in the model file's frame (y); nodes are taken relative to it"><Real start="0" unit="m"/></ScalarVariable>
-    <ScalarVariable name="origin.z" valueReference="12" causality="parameter" variability="fixed" description="O_b in the model file's frame (z); nodes are taken relative to it"><Real start="0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="geometry.origin.x" valueReference="10" causality="parameter" variability="fixed" description="O_b in the model file's geometry frame (x); docs/conventions.md"><Real start="0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="geometry.origin.y" valueReference="11" causality="parameter" variability="fixed" description="O_b in the model file's geometry frame (y); docs/conventions.md"><Real start="0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="geometry.origin.z" valueReference="12" causality="parameter" variability="fixed" description="O_b in the model file's geometry frame (z); docs/conventions.md"><Real start="0" unit="m"/></ScalarVariable>
     <ScalarVariable name="eta0[1]" valueReference="13" causality="parameter" variability="fixed" description="initial eta of mode 1"><Real start="0"/></ScalarVariable>
     <ScalarVariable name="eta0[2]" valueReference="14" causality="parameter" variability="fixed" description="initial eta of mode 2"><Real start="0"/></ScalarVariable>
     <ScalarVariable name="eta0[3]" valueReference="15" causality="parameter" variability="fixed" description="initial eta of mode 3"><Real start="0"/></ScalarVariable>
@@ -190,6 +190,7 @@
     <ScalarVariable name="frequency[14]" valueReference="161" causality="calculatedParameter" variability="fixed" initial="calculated" description="natural frequency of mode 14 (after stiffness_scale; 0 if not live)"><Real unit="Hz"/></ScalarVariable>
     <ScalarVariable name="frequency[15]" valueReference="162" causality="calculatedParameter" variability="fixed" initial="calculated" description="natural frequency of mode 15 (after stiffness_scale; 0 if not live)"><Real unit="Hz"/></ScalarVariable>
     <ScalarVariable name="frequency[16]" valueReference="163" causality="calculatedParameter" variability="fixed" initial="calculated" description="natural frequency of mode 16 (after stiffness_scale; 0 if not live)"><Real unit="Hz"/></ScalarVariable>
+    <ScalarVariable name="geometry.axes" valueReference="164" causality="parameter" variability="fixed" description="body x, y, z in terms of the model file's geometry axes, a signed permutation such as '-x +y -z' (docs/conventions.md)"><String start="+x +y +z"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

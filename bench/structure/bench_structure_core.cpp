@@ -6,7 +6,7 @@
 #include "flexflight/structure/elastic_dynamics.hpp"
 #include "flexflight/structure/modal_analysis.hpp"
 #include "flexflight/structure/modal_integrals.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 
 namespace st = flexflight::structure;
 

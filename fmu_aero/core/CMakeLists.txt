@@ -11,6 +11,8 @@ add_library(flexflight_aero_core STATIC
   src/output.cpp)
 target_include_directories(flexflight_aero_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(flexflight_aero_core PUBLIC cxx_std_17)
+# The modal model file and the geometry -> body mapping, shared with the structure core.
+target_link_libraries(flexflight_aero_core PUBLIC flexflight_modal)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(flexflight_aero_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -8,7 +8,8 @@
 
 #include "flexflight/structure/elastic_dynamics.hpp"
 #include "flexflight/structure/modal_integrals.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/geometry_frame.hpp"
+#include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/mode_import.hpp"
 #include "fmi2/slave.hpp"
 #include "structure_variables.hpp"
@@ -17,6 +18,7 @@ namespace flexflight::fmi2 {
 namespace {
 namespace vr = flexflight::fmu::structure::vr;
 namespace st = flexflight::structure;
+namespace modal = flexflight::modal;
 
 constexpr int kMaxModes = 16;
 constexpr int kMonitors = 4;
@@ -39,9 +41,10 @@ class Structure : public Model {
     bind(vr::n_substeps, &nSubsteps_);
     bind(vr::rtol, &rtol_);
     bind(vr::atol, &atol_);
-    bind(vr::origin_x, &origin_[0]);
-    bind(vr::origin_y, &origin_[1]);
-    bind(vr::origin_z, &origin_[2]);
+    bind(vr::geometry_origin_x, &origin_[0]);
+    bind(vr::geometry_origin_y, &origin_[1]);
+    bind(vr::geometry_origin_z, &origin_[2]);
+    bind(vr::geometry_axes, &axes_);
     for (int k = 0; k < kMaxModes; ++k) {
       bind(vr::eta0_1 + k, &eta0_[k]);
       bind(vr::eta_dot0_1 + k, &etaDot0_[k]);
@@ -159,7 +162,13 @@ class Structure : public Model {
     }
     if (nModes_ > file_.nModes())
       throw Error("parameter 'n_modes' = " + std::to_string(nModes_) + " but '" + path + "' has only " + std::to_string(file_.nModes()) + " modes");
-    model_ = file_.truncated(nModes_);
+    modal::GeometryFrame frame;
+    try {
+      frame = modal::makeGeometryFrame(Eigen::Vector3d(origin_[0], origin_[1], origin_[2]), axes_);
+    } catch (const std::invalid_argument& e) {
+      throw Error(std::string("parameter ") + e.what());
+    }
+    model_ = modal::toBodyFrame(file_.truncated(nModes_), frame);
     if (dampingRatio_ > 0) model_.damping_ratio.setConstant(dampingRatio_);
     if (!model_.hasMasses()) {
       if (coupling_) throw Error(st::missingMassesMessage(path) + " Set 'coupling' = false for uncoupled modal dynamics.");
@@ -173,8 +182,7 @@ class Structure : public Model {
       if (monitorIndex_[j] < 0)
         throw Error("parameter 'monitor_node[" + std::to_string(j + 1) + "]' = " + std::to_string(monitorNode_[j]) + " is not a node of '" + path + "'");
     }
-    const Eigen::Vector3d o(origin_[0], origin_[1], origin_[2]);
-    integrals_ = std::make_unique<st::ModalIntegrals>(model_, nModes_, o, stiffnessScale_);
+    integrals_ = std::make_unique<st::ModalIntegrals>(model_, nModes_, Eigen::Vector3d::Zero(), stiffnessScale_);
     dyn_ = std::make_unique<st::ElasticDynamics>(*integrals_,
                                                  integrator_ == "rk4" ? st::ElasticIntegrator::RK4 : st::ElasticIntegrator::BDF,
                                                  nSubsteps_, rtol_, atol_);
@@ -221,7 +229,7 @@ class Structure : public Model {
   }
 
   // Parameters.
-  std::string modelFile_, integrator_;
+  std::string modelFile_, integrator_, axes_;
   int nModes_ = 0, nSubsteps_ = 0;
   double stiffnessScale_ = 0, dampingRatio_ = 0, rtol_ = 0, atol_ = 0;
   bool coupling_ = true;

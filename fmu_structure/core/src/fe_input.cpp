@@ -4,9 +4,11 @@
 #include <map>
 #include <ostream>
 
-#include "text_reader.hpp"
+#include "flexflight/modal/text_reader.hpp"
 
 namespace flexflight::structure {
+
+using modal::TextReader;
 namespace {
 
 unsigned parseDofs(const TextReader& in, const std::string& s) {

@@ -195,4 +195,22 @@ ModalResult modalAnalysis(const FeModel& model, const ModalOptions& opt) {
   return res;
 }
 
+ModalModel makeModalModel(const FeModel& fe, const ModalResult& r, double zeta, const std::string& title) {
+  ModalModel m;
+  m.title = title;
+  for (std::size_t i = 0; i < fe.nodes.size(); ++i) {
+    m.node_ids.push_back(static_cast<long>(i) + 1);
+    m.nodes.push_back(fe.nodes[i]);
+  }
+  m.masses = nodalMasses(fe);
+  m.frequency_hz = r.frequenciesHz();
+  m.generalized_mass = r.generalized_mass;
+  m.generalized_stiffness = r.generalized_stiffness;
+  m.damping_ratio = Eigen::VectorXd::Constant(r.omega2.size(), zeta);
+  m.has_rotations = true;
+  m.phi = r.phi;
+  m.validate();
+  return m;
+}
+
 }  // namespace flexflight::structure

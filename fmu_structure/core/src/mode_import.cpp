@@ -8,7 +8,6 @@
 #include <iomanip>
 #include <map>
 
-#include "text_reader.hpp"
 
 namespace flexflight::structure {
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/modal_integrals.hpp"
-#include "flexflight/structure/modal_model.hpp"
 #include "flexflight/structure/mode_import.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
 #include "fmi2/fmi2Functions.h"
@@ -219,6 +219,49 @@ TEST(StructureFmu, StateRoundTripIsBitwise) {
   fmi2FreeFMUstate(b.c, &state2);
 }
 
+TEST(StructureFmu, GeometryOriginAndAxesMapTheFileToBodyAxes) {
+  // The pendulum written in a geometry frame with body x = geo z, y = geo x, z = geo y and O_b at
+  // o: r_geo = A^T r_b + o, shapes A^T phi_b, inertias A^T J A. With geometry.origin = o and
+  // geometry.axes = "+z +x +y" the FMU must see the packaged (body-frame) model again.
+  const std::string res = std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal";
+  st::ModalModel geo = st::readModalModel(res);
+  Eigen::Matrix3d A;
+  A << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  const Eigen::Vector3d o(0.3, -1.2, 2.5);
+  for (int i = 0; i < geo.nNodes(); ++i) {
+    geo.nodes[i] = A.transpose() * geo.nodes[i] + o;
+    for (int r = 0; r < 2; ++r) geo.phi.middleRows<3>(6 * i + 3 * r) = A.transpose() * geo.phi.middleRows<3>(6 * i + 3 * r);
+    geo.masses[i].J = A.transpose() * geo.masses[i].J * A;
+  }
+  const std::string path = ::testing::TempDir() + "/ffs_pendulum_geo.modal";
+  st::writeModalModel(geo, path);
+  auto run = [](Fmu& fmu) {
+    ASSERT_EQ(fmu.setInt(vr::n_modes, 4), fmi2OK);
+    ASSERT_EQ(fmu.setInt(vr::monitor_node_1, 41), fmi2OK);
+    ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    ASSERT_EQ(fmu.setReal(vr::g_body_z, 9.81), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::q, -1.2), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::q_dot, -3.0), fmi2OK);
+    for (int s = 0; s < 50; ++s) ASSERT_EQ(fmu.step(s * 1e-3, 1e-3), fmi2OK);
+  };
+  Fmu body, mapped;
+  ASSERT_EQ(body.enter(), fmi2OK);
+  run(body);
+  ASSERT_EQ(mapped.enter(), fmi2OK);
+  ASSERT_EQ(mapped.setString(vr::model_file, path), fmi2OK);
+  ASSERT_EQ(mapped.setReal(vr::geometry_origin_x, o.x()), fmi2OK);
+  ASSERT_EQ(mapped.setReal(vr::geometry_origin_y, o.y()), fmi2OK);
+  ASSERT_EQ(mapped.setReal(vr::geometry_origin_z, o.z()), fmi2OK);
+  ASSERT_EQ(mapped.setString(vr::geometry_axes, "+z +x +y"), fmi2OK);
+  run(mapped);
+  const std::vector<double> a = body.outputs(), b = mapped.outputs();
+  double scale = 0;
+  for (double x : a) scale = std::max(scale, std::abs(x));
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-9 * scale) << "output " << i;
+  EXPECT_GT(std::abs(body.real(vr::monitor_1_dz)), 1e-4);
+  EXPECT_GT(std::abs(body.real(vr::M_el_y)), 1e-3);
+}
+
 TEST(StructureFmu, BadInputsGiveErrorsWithMessages) {
   {
     Fmu fmu;
@@ -239,6 +282,8 @@ TEST(StructureFmu, BadInputsGiveErrorsWithMessages) {
   failsAtInit([](Fmu& f) { f.setReal(vr::damping_ratio, -0.01); }, "'damping_ratio' = -0.010000 must be >= 0");
   failsAtInit([](Fmu& f) { f.setString(vr::integrator, "euler"); }, "'integrator' = 'euler' must be rk4 or bdf");
   failsAtInit([](Fmu& f) { f.setInt(vr::monitor_node_2, 999); }, "'monitor_node[2]' = 999 is not a node");
+  failsAtInit([](Fmu& f) { f.setString(vr::geometry_axes, "-x +y +z"); }, "geometry.axes = '-x +y +z': is a reflection");
+  failsAtInit([](Fmu& f) { f.setString(vr::geometry_axes, "x y"); }, "geometry.axes = 'x y': expected three tokens");
   // A broken model file: the error carries file and line.
   const std::string bad = ::testing::TempDir() + "/ffs_bad.modal";
   FILE* fp = std::fopen(bad.c_str(), "w");

@@ -24,7 +24,7 @@
 #include "flexflight/master/run.hpp"
 #include "flexflight/master/scenario.hpp"
 #include "flexflight/structure/modal_integrals.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
 
 namespace fs = std::filesystem;

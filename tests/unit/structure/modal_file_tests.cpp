@@ -8,7 +8,7 @@
 
 #include "beam_fixture.hpp"
 #include "flexflight/structure/fe_input.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/mode_import.hpp"
 
 using namespace flexflight::structure;

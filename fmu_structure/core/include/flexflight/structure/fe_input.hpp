@@ -9,7 +9,6 @@
 
 #include "flexflight/structure/fe_model.hpp"
 #include "flexflight/structure/modal_analysis.hpp"
-#include "flexflight/structure/modal_model.hpp"
 
 namespace flexflight::structure {
 

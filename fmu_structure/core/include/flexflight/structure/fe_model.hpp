@@ -10,7 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/modal/modal_model.hpp"
+
 namespace flexflight::structure {
+
+// The modal model file's vocabulary (library flexflight_modal, shared with the aero core) is the
+// structure core's too.
+using modal::FileError;
+using modal::ModalModel;
+using modal::NodalMass;
+using modal::readModalModel;
+using modal::writeModalModel;
 
 struct Material {
   double E = 0.0;    // Young's modulus, Pa
@@ -85,13 +95,6 @@ struct FeModel {
   void validate() const;
 };
 
-// Nodal lumped masses (translational mass and rotary inertia about the node, global axes) for
-// the inertial-coupling integrals: the diagonal blocks of the lumped mass matrix (half of each
-// beam at each end, with the half-segment's inertia about the node), plus the point masses.
-struct NodalMass {
-  double m = 0.0;
-  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
-};
 
 struct Assembly {
   Eigen::SparseMatrix<double> K, M;  // free DOFs only
@@ -102,6 +105,9 @@ struct Assembly {
 
 // stiffness_scale multiplies K (the paper's stiffness study).
 Assembly assemble(const FeModel& model, double stiffness_scale = 1.0);
+// Nodal lumped masses (translational mass and rotary inertia about the node, global axes) for
+// the inertial-coupling integrals: the diagonal blocks of the lumped mass matrix (half of each
+// beam at each end, with the half-segment's inertia about the node), plus the point masses.
 std::vector<NodalMass> nodalMasses(const FeModel& model);
 
 // Element matrices in global axes (12x12), exposed for tests.

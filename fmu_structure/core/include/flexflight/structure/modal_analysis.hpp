@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 
 #include "flexflight/structure/fe_model.hpp"
 
@@ -36,5 +37,9 @@ struct ModalResult {
 };
 
 ModalResult modalAnalysis(const FeModel& model, const ModalOptions& options);
+
+// Modal model of an FE model's modal analysis (nodal lumped masses from the FE model).
+ModalModel makeModalModel(const FeModel& fe, const ModalResult& modes, double damping_ratio = 0.0,
+                          const std::string& title = "");
 
 }  // namespace flexflight::structure

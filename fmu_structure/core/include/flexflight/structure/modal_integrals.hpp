@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/structure/fe_model.hpp"
 
 namespace flexflight::structure {
 

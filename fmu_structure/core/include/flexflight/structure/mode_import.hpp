@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/structure/fe_model.hpp"
 
 namespace flexflight::structure {
 

@@ -1,5 +1,5 @@
-// Line-oriented tokenizer for the text formats: skips blank lines and '#' comments, reports
-// errors as "<file>:<line>: ...".
+// Line-oriented tokenizer for the text formats (modal model file, FE input): skips blank lines
+// and '#' comments, reports errors as "<file>:<line>: ...".
 #pragma once
 
 #include <cerrno>
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 
-namespace flexflight::structure {
+namespace flexflight::modal {
 
 class TextReader {
  public:
@@ -82,4 +82,4 @@ class TextReader {
   std::string current_;
 };
 
-}  // namespace flexflight::structure
+}  // namespace flexflight::modal

@@ -1,13 +1,13 @@
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
-#include "text_reader.hpp"
+#include "flexflight/modal/text_reader.hpp"
 
-namespace flexflight::structure {
+namespace flexflight::modal {
 
 ModalModel ModalModel::truncated(int n) const {
   if (n < 0 || n > nModes())
@@ -37,24 +37,6 @@ void ModalModel::validate() const {
     if (!(damping_ratio(k) >= 0)) throw std::invalid_argument(id + "damping ratio must be >= 0");
     if (!std::isfinite(frequency_hz(k)) || !phi.col(k).allFinite()) throw std::invalid_argument(id + "non-finite data");
   }
-}
-
-ModalModel makeModalModel(const FeModel& fe, const ModalResult& r, double zeta, const std::string& title) {
-  ModalModel m;
-  m.title = title;
-  for (std::size_t i = 0; i < fe.nodes.size(); ++i) {
-    m.node_ids.push_back(static_cast<long>(i) + 1);
-    m.nodes.push_back(fe.nodes[i]);
-  }
-  m.masses = nodalMasses(fe);
-  m.frequency_hz = r.frequenciesHz();
-  m.generalized_mass = r.generalized_mass;
-  m.generalized_stiffness = r.generalized_stiffness;
-  m.damping_ratio = Eigen::VectorXd::Constant(r.omega2.size(), zeta);
-  m.has_rotations = true;
-  m.phi = r.phi;
-  m.validate();
-  return m;
 }
 
 void writeModalModel(const ModalModel& m, const std::string& path) {
@@ -169,4 +151,4 @@ ModalModel readModalModel(const std::string& path) {
   return m;
 }
 
-}  // namespace flexflight::structure
+}  // namespace flexflight::modal

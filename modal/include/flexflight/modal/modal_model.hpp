@@ -1,6 +1,6 @@
-// The modal model: structural nodes (body frame), lumped masses, frequencies, generalized masses
-// and stiffnesses, damping ratios, mode shapes. One text file format (docs/structure.md), written
-// by the preprocessor and read by the structure and aero FMUs.
+// The modal model: structural nodes, lumped masses, frequencies, generalized masses and
+// stiffnesses, damping ratios, mode shapes. One text file format (docs/structure.md), written by
+// the preprocessor and read by the structure and aero cores (library flexflight_modal, no FMI).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,20 +8,23 @@
 #include <string>
 #include <vector>
 
-#include "flexflight/structure/fe_model.hpp"
-#include "flexflight/structure/modal_analysis.hpp"
-
-namespace flexflight::structure {
+namespace flexflight::modal {
 
 // A file error: what() reads "<file>:<line>: <what is wrong>".
 struct FileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Lumped mass of a node: translational mass and rotary inertia about the node (the file's axes).
+struct NodalMass {
+  double m = 0.0;
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+};
+
 struct ModalModel {
   std::string title;
   std::vector<long> node_ids;             // user ids, in file order
-  std::vector<Eigen::Vector3d> nodes;     // body frame, m
+  std::vector<Eigen::Vector3d> nodes;     // the file's geometry frame, m (geometry_frame.hpp)
   std::vector<NodalMass> masses;          // empty: no mass data (importers without masses)
   Eigen::VectorXd frequency_hz;           // per mode
   Eigen::VectorXd generalized_mass;       // phi_k^T M phi_k
@@ -39,11 +42,7 @@ struct ModalModel {
   void validate() const;
 };
 
-// Modal model of an FE model's modal analysis (nodal lumped masses from the FE model).
-ModalModel makeModalModel(const FeModel& fe, const ModalResult& modes, double damping_ratio = 0.0,
-                          const std::string& title = "");
-
 void writeModalModel(const ModalModel& m, const std::string& path);
 ModalModel readModalModel(const std::string& path);  // throws FileError "file:line: ..."
 
-}  // namespace flexflight::structure
+}  // namespace flexflight::modal
