@@ -5,3 +5,6 @@ target_link_libraries(aero_bench PRIVATE flexflight_aero_core)
 # Peer case ../shared/bench/diamond-wing-m2 (steady M 2 diamond wing vs rhoCentralFoam): run_diamond.sh.
 add_executable(aero_diamond_wing diamond_wing.cpp)
 target_link_libraries(aero_diamond_wing PRIVATE flexflight_aero_core)
+# Bitwise fingerprint of the core's results (refactorings: same lines before and after).
+add_executable(aero_fingerprint aero_fingerprint.cpp)
+target_link_libraries(aero_fingerprint PRIVATE flexflight_aero_core)

@@ -88,19 +88,21 @@ int main(int argc, char** argv) {
   const char* only = std::getenv("AERO_BENCH_VARIANTS");
   for (const Variant& v : variants) {
     if (only && !std::strstr(only, v.name)) continue;
-    s.options().edge_loop = v.edges;
-    s.options().sweep_parallel = v.sweep;
+    SolverOptions o = s.options();
+    o.edge_loop = v.edges;
+    o.sweep_parallel = v.sweep;
     double t1 = 0;
     for (int nt : threads) {
-      s.options().threads = nt;
-      s.state() = U0;
+      o.threads = nt;
+      s.setOptions(o);
+      s.setState(U0);
       s.startUnsteady();
       s.step(1e-4, 3, 100);  // warm-up
       // Best of three timed runs (wall clock): the machine is shared.
       double per_it = 1e300, cpu_it = 0;
       int inner = 0;
       for (int rep = 0; rep < 3; ++rep) {
-        s.state() = U0;
+        s.setState(U0);
         s.startUnsteady();
         const double c0 = cpuSeconds();
         const auto a = std::chrono::steady_clock::now();

@@ -2,6 +2,7 @@
 #include "flexflight/aero/dual_mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <numeric>
 #include <unordered_map>
@@ -81,6 +82,74 @@ std::vector<int> rcm(const std::vector<std::vector<int>>& g, std::vector<int>& f
 }
 
 Vec3 at(const std::vector<double>& x, int i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
+
+// The corners of the dual triangles at L sets of node positions at once (L = 2: both ends of a
+// time step for the swept volumes), so that every metric is built by one traversal.
+template <int L>
+using Points = std::array<Vec3, L>;
+
+// Interior dual triangles (edge midpoint m, face centroid cf, cell centroid ce) of every cell
+// face side: visit(e, sign, p, q, m, cf, ce), sign = +1 if the triangle's area vector
+// triangleAreaVector(m, ce, cf) points along edge e's orientation.
+template <int L, class Visit>
+void forEachDualTriangle(const Mesh& mesh, const DualMesh& d, const std::array<const double*, L>& x, Visit&& visit) {
+  for (int c = 0; c < mesh.nCells(); ++c) {
+    const CellTopology& t = topology(mesh.cell_type[c]);
+    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
+    const int* ce_map = &d.cell_edge[d.cell_edge_ptr[c]];
+    Points<L> ce{};
+    for (int l = 0; l < L; ++l) {
+      for (int k = 0; k < t.n_nodes; ++k)
+        for (int a = 0; a < 3; ++a) ce[l][a] += x[l][3 * cn[k] + a];
+      for (int a = 0; a < 3; ++a) ce[l][a] /= t.n_nodes;
+    }
+    for (int f = 0; f < t.n_faces; ++f) {
+      const int fs = t.face_size[f];
+      Points<L> cf{};
+      for (int l = 0; l < L; ++l) {
+        for (int k = 0; k < fs; ++k)
+          for (int a = 0; a < 3; ++a) cf[l][a] += x[l][3 * cn[t.face[f][k]] + a];
+        for (int a = 0; a < 3; ++a) cf[l][a] /= fs;
+      }
+      for (int k = 0; k < fs; ++k) {
+        const int p = cn[t.face[f][k]], q = cn[t.face[f][(k + 1) % fs]];
+        Points<L> m;
+        for (int l = 0; l < L; ++l)
+          for (int a = 0; a < 3; ++a) m[l][a] = 0.5 * (x[l][3 * p + a] + x[l][3 * q + a]);
+        const int e = ce_map[t.face_edge[f][k]];
+        visit(e, d.edge_i[e] == p ? 1.0 : -1.0, p, q, m, cf, ce);
+      }
+    }
+  }
+}
+
+// Boundary dual triangles: each face node's share is the quadrilateral (node, edge midpoints,
+// face centroid), split into (x_p, m, cf) for entry kp and (m, x_q, cf) for entry kq of
+// mesh.face_nodes: visit(kp, kq, xp, m, xq, cf).
+template <int L, class Visit>
+void forEachBoundaryTriangle(const Mesh& mesh, const std::array<const double*, L>& x, Visit&& visit) {
+  for (int b = 0; b < mesh.nFaces(); ++b) {
+    const int k0 = mesh.face_ptr[b], fs = mesh.face_ptr[b + 1] - k0;
+    Points<L> cf{};
+    for (int l = 0; l < L; ++l) {
+      for (int k = 0; k < fs; ++k)
+        for (int a = 0; a < 3; ++a) cf[l][a] += x[l][3 * mesh.face_nodes[k0 + k] + a];
+      for (int a = 0; a < 3; ++a) cf[l][a] /= fs;
+    }
+    for (int k = 0; k < fs; ++k) {
+      const int kq = (k + 1) % fs;
+      Points<L> xp, xq, m;
+      for (int l = 0; l < L; ++l) {
+        for (int a = 0; a < 3; ++a) {
+          xp[l][a] = x[l][3 * mesh.face_nodes[k0 + k] + a];
+          xq[l][a] = x[l][3 * mesh.face_nodes[k0 + kq] + a];
+        }
+        for (int a = 0; a < 3; ++a) m[l][a] = 0.5 * (xp[l][a] + xq[l][a]);
+      }
+      visit(k0 + k, k0 + kq, xp, m, xq, cf);
+    }
+  }
+}
 
 }  // namespace
 
@@ -259,70 +328,56 @@ void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& d)
   d.bv_S.assign(3 * static_cast<std::size_t>(d.n_bvert), 0.0);
   d.face_node_S.assign(3 * mesh.face_nodes.size(), 0.0);
 
-  for (int c = 0; c < mesh.nCells(); ++c) {
-    const CellTopology& t = topology(mesh.cell_type[c]);
-    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
-    const int* ce_map = &d.cell_edge[d.cell_edge_ptr[c]];
-    Vec3 ce{0, 0, 0};
-    for (int k = 0; k < t.n_nodes; ++k)
-      for (int a = 0; a < 3; ++a) ce[a] += x[3 * cn[k] + a];
-    for (int a = 0; a < 3; ++a) ce[a] /= t.n_nodes;
-    for (int f = 0; f < t.n_faces; ++f) {
-      const int fs = t.face_size[f];
-      Vec3 cf{0, 0, 0};
-      for (int k = 0; k < fs; ++k)
-        for (int a = 0; a < 3; ++a) cf[a] += x[3 * cn[t.face[f][k]] + a];
-      for (int a = 0; a < 3; ++a) cf[a] /= fs;
-      for (int k = 0; k < fs; ++k) {
-        const int p = cn[t.face[f][k]], q = cn[t.face[f][(k + 1) % fs]];
-        const Vec3 xp = at(x, p), xq = at(x, q);
-        const Vec3 m{0.5 * (xp[0] + xq[0]), 0.5 * (xp[1] + xq[1]), 0.5 * (xp[2] + xq[2])};
-        const Vec3 a{ce[0] - m[0], ce[1] - m[1], ce[2] - m[2]};
-        const Vec3 b{cf[0] - m[0], cf[1] - m[1], cf[2] - m[2]};
-        // Triangle (m, c_face, c_cell): area vector pointing from p to q.
-        const Vec3 s{0.5 * (a[1] * b[2] - a[2] * b[1]), 0.5 * (a[2] * b[0] - a[0] * b[2]),
-                     0.5 * (a[0] * b[1] - a[1] * b[0])};
-        const int e = ce_map[t.face_edge[f][k]];
-        const double sign = d.edge_i[e] == p ? 1.0 : -1.0;
-        for (int r = 0; r < 3; ++r) d.S[3 * e + r] += sign * s[r];
-        // Dual volume by the divergence theorem about each node (flat triangles through the
-        // node contribute nothing): V_p += (t - x_p).S/3.
-        const Vec3 tc{(m[0] + cf[0] + ce[0]) / 3, (m[1] + cf[1] + ce[1]) / 3, (m[2] + cf[2] + ce[2]) / 3};
-        d.volume[p] += ((tc[0] - xp[0]) * s[0] + (tc[1] - xp[1]) * s[1] + (tc[2] - xp[2]) * s[2]) / 3;
-        d.volume[q] -= ((tc[0] - xq[0]) * s[0] + (tc[1] - xq[1]) * s[1] + (tc[2] - xq[2]) * s[2]) / 3;
-      }
-    }
-  }
+  forEachDualTriangle<1>(mesh, d, {x.data()},
+                         [&](int e, double sign, int p, int q, const Points<1>& m, const Points<1>& cf,
+                             const Points<1>& ce) {
+                           const Vec3 s = triangleAreaVector(m[0], ce[0], cf[0]);
+                           for (int r = 0; r < 3; ++r) d.S[3 * e + r] += sign * s[r];
+                           // Dual volume by the divergence theorem about each node (flat triangles
+                           // through the node contribute nothing): V_p += (t - x_p).S/3.
+                           const Vec3 xp = at(x, p), xq = at(x, q);
+                           const Vec3 tc{(m[0][0] + cf[0][0] + ce[0][0]) / 3, (m[0][1] + cf[0][1] + ce[0][1]) / 3,
+                                         (m[0][2] + cf[0][2] + ce[0][2]) / 3};
+                           d.volume[p] += ((tc[0] - xp[0]) * s[0] + (tc[1] - xp[1]) * s[1] + (tc[2] - xp[2]) * s[2]) / 3;
+                           d.volume[q] -= ((tc[0] - xq[0]) * s[0] + (tc[1] - xq[1]) * s[1] + (tc[2] - xq[2]) * s[2]) / 3;
+                         });
   for (int i = 0; i < n; ++i)
     if (!(d.volume[i] > 0))
-      throw MeshError(mesh.source + ": node " + std::to_string(mesh.node_tag[i]) +
-                      " has non-positive dual volume " + std::to_string(d.volume[i]) + " (tangled cells)");
+      throw MeshError(mesh.source + ": node " + std::to_string(mesh.node_tag[i]) + " at (" +
+                      std::to_string(x[3 * i]) + ", " + std::to_string(x[3 * i + 1]) + ", " +
+                      std::to_string(x[3 * i + 2]) + ") has non-positive dual volume " +
+                      std::to_string(d.volume[i]) + " (tangled cells)");
 
-  // Boundary: each face node gets the quadrilateral (node, edge midpoints, face centroid).
-  for (int b = 0; b < mesh.nFaces(); ++b) {
-    const int k0 = mesh.face_ptr[b], fs = mesh.face_ptr[b + 1] - k0;
-    Vec3 cf{0, 0, 0};
-    for (int k = 0; k < fs; ++k)
-      for (int a = 0; a < 3; ++a) cf[a] += x[3 * mesh.face_nodes[k0 + k] + a];
-    for (int a = 0; a < 3; ++a) cf[a] /= fs;
-    for (int k = 0; k < fs; ++k) {
-      const int kq = (k + 1) % fs;
-      const Vec3 xp = at(x, mesh.face_nodes[k0 + k]), xq = at(x, mesh.face_nodes[k0 + kq]);
-      const Vec3 m{0.5 * (xp[0] + xq[0]), 0.5 * (xp[1] + xq[1]), 0.5 * (xp[2] + xq[2])};
-      auto tri = [](const Vec3& a, const Vec3& b, const Vec3& c) {
-        const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        return Vec3{0.5 * (u[1] * v[2] - u[2] * v[1]), 0.5 * (u[2] * v[0] - u[0] * v[2]),
-                    0.5 * (u[0] * v[1] - u[1] * v[0])};
-      };
-      const Vec3 sp = tri(xp, m, cf), sq = tri(m, xq, cf);
-      for (int r = 0; r < 3; ++r) {
-        d.face_node_S[3 * (k0 + k) + r] += sp[r];
-        d.face_node_S[3 * (k0 + kq) + r] += sq[r];
-      }
-    }
-    for (int k = 0; k < fs; ++k)
-      for (int r = 0; r < 3; ++r) d.bv_S[3 * d.face_bv[k0 + k] + r] += d.face_node_S[3 * (k0 + k) + r];
-  }
+  forEachBoundaryTriangle<1>(mesh, {x.data()},
+                             [&](int kp, int kq, const Points<1>& xp, const Points<1>& m, const Points<1>& xq,
+                                 const Points<1>& cf) {
+                               const Vec3 sp = triangleAreaVector(xp[0], m[0], cf[0]);
+                               const Vec3 sq = triangleAreaVector(m[0], xq[0], cf[0]);
+                               for (int r = 0; r < 3; ++r) {
+                                 d.face_node_S[3 * kp + r] += sp[r];
+                                 d.face_node_S[3 * kq + r] += sq[r];
+                               }
+                             });
+  for (std::size_t k = 0; k < mesh.face_nodes.size(); ++k)
+    for (int r = 0; r < 3; ++r) d.bv_S[3 * d.face_bv[k] + r] += d.face_node_S[3 * k + r];
+}
+
+void computeSweptVolumes(const Mesh& mesh, const DualMesh& d, const std::vector<double>& x0,
+                         const std::vector<double>& x1, std::vector<double>& swept_edge,
+                         std::vector<double>& swept_bvert) {
+  swept_edge.assign(d.n_edges, 0.0);
+  swept_bvert.assign(d.n_bvert, 0.0);
+  forEachDualTriangle<2>(mesh, d, {x0.data(), x1.data()},
+                         [&](int e, double sign, int, int, const Points<2>& m, const Points<2>& cf,
+                             const Points<2>& ce) {
+                           swept_edge[e] += sign * sweptVolume(m[0], ce[0], cf[0], m[1], ce[1], cf[1]);
+                         });
+  forEachBoundaryTriangle<2>(mesh, {x0.data(), x1.data()},
+                             [&](int kp, int kq, const Points<2>& xp, const Points<2>& m, const Points<2>& xq,
+                                 const Points<2>& cf) {
+                               swept_bvert[d.face_bv[kp]] += sweptVolume(xp[0], m[0], cf[0], xp[1], m[1], cf[1]);
+                               swept_bvert[d.face_bv[kq]] += sweptVolume(m[0], xq[0], cf[0], m[1], xq[1], cf[1]);
+                             });
 }
 
 }  // namespace flexflight::aero

@@ -6,13 +6,15 @@
 namespace flexflight::aero {
 
 Loads Solver::loads(const std::vector<std::string>& markers, const Vec3& ref, double p_ref) const {
-  std::vector<char> use(mesh_.marker_names.size(), 0);
-  for (const std::string& m : markers) use[mesh_.marker(m)] = 1;
+  const Mesh& mesh = geom_.mesh();
+  std::vector<char> use(mesh.marker_names.size(), 0);
+  for (const std::string& m : markers) use[mesh.marker(m)] = 1;
   Loads out;
-  const DualMesh& d = dual_;
+  const DualMesh& d = geom_.dual();
   for (int b = 0; b < d.n_bvert; ++b) {
     if (!use[d.bv_marker[b]]) continue;
     const int i = d.bv_node[b];
+    if (i >= part_.n_owned) continue;  // halo copy: its owner reports it
     const double dp = pressure(i) - p_ref;
     // The boundary area vector points out of the fluid, i.e. into the body: force = dp S.
     const Vec3 f{dp * d.bv_S[3 * b], dp * d.bv_S[3 * b + 1], dp * d.bv_S[3 * b + 2]};
@@ -32,6 +34,8 @@ Loads Solver::loads(const std::vector<std::string>& markers, const Vec3& ref, do
     out.moment[1] += r[2] * f[0] - r[0] * f[2];
     out.moment[2] += r[0] * f[1] - r[1] * f[0];
   }
+  comm_->sum(out.force.data(), 3);
+  comm_->sum(out.moment.data(), 3);
   return out;
 }
 

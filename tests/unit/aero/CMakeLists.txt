@@ -32,6 +32,7 @@ aero_mesh(stretched stretched.geo)
 aero_mesh(hybrid hybrid.geo)
 aero_mesh(hybrid_bin hybrid.geo BINARY)
 aero_mesh(wedge wedge.geo)
+aero_mesh(wedge_coarse wedge.geo -setnumber h 0.05)
 aero_mesh(bump_1 bump.geo -setnumber h 0.1)
 aero_mesh(bump_2 bump.geo -setnumber h 0.0707)
 aero_mesh(bump_3 bump.geo -setnumber h 0.05)
@@ -54,7 +55,9 @@ add_executable(aero_flow_tests
   test_unsteady.cpp
   test_conservation.cpp
   test_rest.cpp)
-foreach(t aero_unit_tests aero_flow_tests)
+add_executable(aero_ale_tests
+  test_ale.cpp)
+foreach(t aero_unit_tests aero_flow_tests aero_ale_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}")

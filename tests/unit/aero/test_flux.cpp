@@ -24,7 +24,7 @@ TEST(AeroFlux, ConsistentWithPhysicalFlux) {
         par.M_inf = 0.5;
         double F[5], Fe[5];
         numericalFlux(s, w, w, kS, vg, par, F);
-        physicalFlux(w, kS, vg, par.gamma, Fe);
+        physicalFlux(w, kS, vg, par.gas, Fe);
         expectNear(F, Fe, 1e-13);
       }
 }
@@ -50,7 +50,7 @@ TEST(AeroFlux, SupersonicFlowIsFullyUpwind) {
   FluxParams par;
   par.M_inf = 2.0;
   double Fe[5];
-  physicalFlux(WL, kS, 0.0, 1.4, Fe);
+  physicalFlux(WL, kS, 0.0, IdealGas{1.4}, Fe);
   for (FluxScheme s : {FluxScheme::Roe, FluxScheme::AusmPlusUp}) {
     double F[5];
     numericalFlux(s, WL, WR, kS, 0.0, par, F);

@@ -9,13 +9,40 @@
 
 namespace flexflight::aero {
 
+/// Area vector of the flat triangle (o, a, b), 0.5 (a - o) x (b - o): the one per-triangle
+/// metric kernel (dual faces, boundary shares, volumes and swept volumes are sums of it).
+inline Vec3 triangleAreaVector(const Vec3& o, const Vec3& a, const Vec3& b) {
+  const Vec3 u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, v{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+  return Vec3{0.5 * (u[1] * v[2] - u[2] * v[1]), 0.5 * (u[2] * v[0] - u[0] * v[2]), 0.5 * (u[0] * v[1] - u[1] * v[0])};
+}
+
+/// Volume swept by the triangle (o, a, b) whose corners move on straight lines from level 0 to
+/// level 1, positive along its area vector: mean corner displacement times the time-averaged
+/// area vector (quadratic in time, so Simpson's rule is exact). Summed over the closed surface
+/// of a dual cell it equals the change of the cell's volume exactly (the discrete GCL).
+inline double sweptVolume(const Vec3& o0, const Vec3& a0, const Vec3& b0, const Vec3& o1, const Vec3& a1,
+                          const Vec3& b1) {
+  Vec3 om, am, bm, d;
+  for (int k = 0; k < 3; ++k) {
+    om[k] = 0.5 * (o0[k] + o1[k]);
+    am[k] = 0.5 * (a0[k] + a1[k]);
+    bm[k] = 0.5 * (b0[k] + b1[k]);
+    d[k] = (o1[k] - o0[k] + a1[k] - a0[k] + b1[k] - b0[k]) / 3;
+  }
+  const Vec3 s0 = triangleAreaVector(o0, a0, b0), sm = triangleAreaVector(om, am, bm),
+             s1 = triangleAreaVector(o1, a1, b1);
+  double v = 0;
+  for (int k = 0; k < 3; ++k) v += d[k] * (s0[k] + 4 * sm[k] + s1[k]);
+  return v / 6;
+}
+
 struct DualMesh {
   int n_nodes = 0;
   int n_edges = 0;
   std::vector<int> edge_i, edge_j;   ///< edge e joins nodes edge_i[e] < edge_j[e]
   std::vector<double> S;             ///< dual-face area vector of edge e, oriented i->j [m^2], 3 per edge
   std::vector<double> vg_n;          ///< grid-velocity flux of the dual face, v_g.S [m^3/s] (0: fixed grid)
-  std::vector<double> xyz;           ///< node positions, 3 per node
+  std::vector<double> xyz;           ///< node positions the metrics belong to (time level n+1), 3 per node
   std::vector<double> volume;        ///< dual (control) volume of each node [m^3]
 
   /// Boundary vertices: one per (node, marker) pair, sorted by node.
@@ -60,7 +87,13 @@ struct DualOptions {
 DualMesh buildDualMesh(Mesh& mesh, const DualOptions& opt = {});
 
 /// Recompute dual-face normals, dual volumes and boundary normals from node positions x
-/// (3 per node, solver numbering) without changing the topology: the moving-grid entry point.
+/// (3 per node, solver numbering) without changing the topology.
 void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& dual);
+
+/// Volumes swept by the dual faces when the nodes move on straight lines from x0 to x1: per edge
+/// (oriented edge_i -> edge_j, as S) and per boundary vertex (outward).
+void computeSweptVolumes(const Mesh& mesh, const DualMesh& dual, const std::vector<double>& x0,
+                         const std::vector<double>& x1, std::vector<double>& swept_edge,
+                         std::vector<double>& swept_bvert);
 
 }  // namespace flexflight::aero

@@ -5,13 +5,15 @@
 #include <cmath>
 #include <string>
 
+#include "flexflight/aero/gas.hpp"
+
 namespace flexflight::aero {
 
 enum class FluxScheme { Roe, AusmPlusUp };
 FluxScheme fluxSchemeFromName(const std::string& name);
 
 struct FluxParams {
-  double gamma = 1.4;
+  IdealGas gas;
   double entropy_fix = 0.1;  ///< Harten's delta as a fraction of the Roe-averaged sound speed
   double M_inf = 0.5;        ///< reference Mach number of AUSM+-up's low-Mach scaling
   /// Cut-off of that reference Mach number: f_a -> 0 as M_inf -> 0 (flow at rest, wind-off
@@ -20,11 +22,11 @@ struct FluxParams {
 };
 
 /// Physical flux F(W).S relative to the moving face (contravariant velocity V.S - vg_n).
-inline void physicalFlux(const double* W, const double* S, double vg_n, double gamma, double* F) {
+inline void physicalFlux(const double* W, const double* S, double vg_n, const IdealGas& gas, double* F) {
   const double rho = W[0], u = W[1], v = W[2], w = W[3], p = W[4];
   const double Vn = u * S[0] + v * S[1] + w * S[2];
   const double theta = Vn - vg_n;
-  const double rhoE = p / (gamma - 1) + 0.5 * rho * (u * u + v * v + w * w);
+  const double rhoE = gas.totalEnergy(W);
   F[0] = rho * theta;
   F[1] = rho * u * theta + p * S[0];
   F[2] = rho * v * theta + p * S[1];
@@ -36,20 +38,19 @@ inline void physicalFlux(const double* W, const double* S, double vg_n, double g
 /// linearly degenerate waves are left exact so that contacts at rest are preserved).
 inline void roeFlux(const double* WL, const double* WR, const double* S, double vg_n,
                     const FluxParams& par, double* F) {
-  const double g = par.gamma;
+  const IdealGas& gas = par.gas;
   const double A = std::sqrt(S[0] * S[0] + S[1] * S[1] + S[2] * S[2]);
   const double nx = S[0] / A, ny = S[1] / A, nz = S[2] / A, vgu = vg_n / A;
-  double FL[5], FR[5];
-  physicalFlux(WL, S, vg_n, g, FL);
-  physicalFlux(WR, S, vg_n, g, FR);
+  double FL[kNVar], FR[kNVar];
+  physicalFlux(WL, S, vg_n, gas, FL);
+  physicalFlux(WR, S, vg_n, gas, FR);
   const double rL = std::sqrt(WL[0]), rR = std::sqrt(WR[0]), wl = rL / (rL + rR), wr = 1 - wl;
-  const double HL = g / (g - 1) * WL[4] / WL[0] + 0.5 * (WL[1] * WL[1] + WL[2] * WL[2] + WL[3] * WL[3]);
-  const double HR = g / (g - 1) * WR[4] / WR[0] + 0.5 * (WR[1] * WR[1] + WR[2] * WR[2] + WR[3] * WR[3]);
+  const double HL = gas.totalEnthalpy(WL), HR = gas.totalEnthalpy(WR);
   const double rho = rL * rR;
   const double u = wl * WL[1] + wr * WR[1], v = wl * WL[2] + wr * WR[2], w = wl * WL[3] + wr * WR[3];
   const double H = wl * HL + wr * HR;
   const double q2 = u * u + v * v + w * w;
-  const double c2 = std::max((g - 1) * (H - 0.5 * q2), 1e-14 * H);
+  const double c2 = std::max(gas.soundSpeed2FromEnthalpy(H, q2), 1e-14 * H);
   const double c = std::sqrt(c2);
   const double Vn = u * nx + v * ny + w * nz;
   const double dr = WR[0] - WL[0], dp = WR[4] - WL[4];
@@ -66,28 +67,26 @@ inline void roeFlux(const double* WL, const double* WR, const double* S, double 
   const double a5 = l5 * (dp + rho * c * dVn) / (2 * c2);
   const double a2 = l2 * (dr - dp / c2);
   const double a3 = l2 * rho;
-  double D[5];
+  double D[kNVar];
   D[0] = a1 + a2 + a5;
   D[1] = a1 * (u - c * nx) + a2 * u + a5 * (u + c * nx) + a3 * (du - dVn * nx);
   D[2] = a1 * (v - c * ny) + a2 * v + a5 * (v + c * ny) + a3 * (dv - dVn * ny);
   D[3] = a1 * (w - c * nz) + a2 * w + a5 * (w + c * nz) + a3 * (dw - dVn * nz);
   D[4] = a1 * (H - c * Vn) + a2 * 0.5 * q2 + a5 * (H + c * Vn) + a3 * (u * du + v * dv + w * dw - Vn * dVn);
-  for (int k = 0; k < 5; ++k) F[k] = 0.5 * (FL[k] + FR[k]) - 0.5 * A * D[k];
+  for (int k = 0; k < kNVar; ++k) F[k] = 0.5 * (FL[k] + FR[k]) - 0.5 * A * D[k];
 }
 
 /// AUSM+-up (Liou 2006), all-speed form with the scaling f_a based on max(M_inf, M_cutoff).
 inline void ausmPlusUpFlux(const double* WL, const double* WR, const double* S, double vg_n,
                            const FluxParams& par, double* F) {
   constexpr double Kp = 0.25, Ku = 0.75, sigma = 1.0, beta = 1.0 / 8.0;
-  const double g = par.gamma;
   const double A = std::sqrt(S[0] * S[0] + S[1] * S[1] + S[2] * S[2]);
   const double nx = S[0] / A, ny = S[1] / A, nz = S[2] / A, vgu = vg_n / A;
   const double qL = WL[1] * nx + WL[2] * ny + WL[3] * nz - vgu;
   const double qR = WR[1] * nx + WR[2] * ny + WR[3] * nz - vgu;
-  const double HL = g / (g - 1) * WL[4] / WL[0] + 0.5 * (WL[1] * WL[1] + WL[2] * WL[2] + WL[3] * WL[3]);
-  const double HR = g / (g - 1) * WR[4] / WR[0] + 0.5 * (WR[1] * WR[1] + WR[2] * WR[2] + WR[3] * WR[3]);
+  const double HL = par.gas.totalEnthalpy(WL), HR = par.gas.totalEnthalpy(WR);
   // Interface sound speed from the critical speeds (Liou 2006, Eq. 30).
-  const double csL = std::sqrt(2 * (g - 1) / (g + 1) * HL), csR = std::sqrt(2 * (g - 1) / (g + 1) * HR);
+  const double csL = par.gas.criticalSoundSpeed(HL), csR = par.gas.criticalSoundSpeed(HR);
   const double cL = csL * csL / std::max(csL, qL), cR = csR * csR / std::max(csR, -qR);
   const double a = std::min(cL, cR);
   const double ML = qL / a, MR = qR / a;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/errors.hpp"
+
 namespace flexflight::aero {
 
 using Vec3 = std::array<double, 3>;
@@ -18,8 +20,8 @@ enum class CellType : std::uint8_t { Tet = 4, Pyramid = 5, Prism = 6, Hex = 8 };
 const char* cellTypeName(CellType t);
 
 /// Error in a mesh file or mesh topology; the message names the file, element or face.
-struct MeshError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct MeshError : ConfigurationError {
+  using ConfigurationError::ConfigurationError;
 };
 
 struct Mesh {

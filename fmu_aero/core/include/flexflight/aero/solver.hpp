@@ -1,24 +1,33 @@
 #pragma once
-// Vertex-centred finite-volume Euler solver: edge-based residual (Roe or AUSM+-up, MUSCL
-// with least-squares gradients and Venkatakrishnan's limiter), characteristic boundary
-// conditions, LU-SGS in pseudo time for steady runs and for the inner iterations of dual
-// time stepping (BDF2 in physical time). Grid-velocity fluxes and volumes at three time
-// levels are carried so that the moving-grid (ALE) part only has to supply them.
+// Vertex-centred finite-volume Euler solver on moving grids (ALE): the facade that holds the
+// pieces together. Geometry (positions, volumes and grid fluxes at three time levels), gas
+// model, reconstruction (gradients + limiter), edge terms, boundary-condition objects, the
+// linear solver (LU-SGS) and the drivers (local pseudo time for steady runs, dual time with
+// variable-step BDF2 for unsteady ones) are separate; see docs/aero.md for the API.
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "flexflight/aero/boundary.hpp"
 #include "flexflight/aero/dual_mesh.hpp"
+#include "flexflight/aero/edge_terms.hpp"
 #include "flexflight/aero/flux.hpp"
+#include "flexflight/aero/gas.hpp"
+#include "flexflight/aero/geometry.hpp"
+#include "flexflight/aero/linear_solver.hpp"
 #include "flexflight/aero/mesh.hpp"
+#include "flexflight/aero/parallel.hpp"
+#include "flexflight/aero/reconstruction.hpp"
+#include "flexflight/byte_stream.hpp"
+#include "flexflight/errors.hpp"
 
 namespace flexflight::aero {
 
-enum class BoundaryKind { FarField, SlipWall, Symmetry, SupersonicInflow, SupersonicOutflow };
-BoundaryKind boundaryKindFromName(const std::string& name);
-
-/// Free-stream state (primitive): density [kg/m^3], velocity [m/s], pressure [Pa].
+/// Free-stream state (primitive): density [kg/m^3], velocity [m/s] (in the frame of the
+/// reference grid, i.e. the air's velocity; zero for a vehicle flying through still air on a
+/// moving grid), pressure [Pa].
 struct FreeStream {
   double rho = 1.0;
   Vec3 V{0, 0, 0};
@@ -33,12 +42,6 @@ struct FreeStream {
 enum class EdgeLoop {
   Coloured,  ///< coloured edge groups accumulate directly into the nodes
   Gather,    ///< fluxes stored per edge, then gathered by each node (2 barriers, +40 B/edge)
-};
-
-/// How the LU-SGS sweeps are parallelised.
-enum class SweepParallel {
-  Levels,  ///< level-scheduled exact Gauss-Seidel sweep (Sharov-Nakahashi ordering)
-  Blocks,  ///< fixed node blocks swept independently, couplings between blocks lagged
 };
 
 struct SolverOptions {
@@ -61,13 +64,15 @@ struct SolverOptions {
   EdgeLoop edge_loop = EdgeLoop::Gather;
   SweepParallel sweep_parallel = SweepParallel::Levels;
   int sweep_blocks = 16;  ///< number of blocks of SweepParallel::Blocks (fixed, not the thread count)
+  /// step(): a step whose inner iterations end without the asked decades throws StepFailure.
+  bool fail_unconverged = false;
 };
 
-/// Norms of a residual vector (5 per node, per control volume).
+/// Norms of a residual vector (kNVar per node, per control volume).
 struct ResidualNorms {
   /// RMS over the nodes of each equation's residual per unit volume: mass [kg/(m^3 s)],
   /// momentum x, y, z [kg/(m^2 s^2)], energy [W/m^3].
-  std::array<double, 5> rms{};
+  std::array<double, kNVar> rms{};
   /// max_k rms[k] / ref_k with ref = rho_inf, rho_inf c_inf (x3), rho_inf c_inf^2: every
   /// equation in the same unit [1/s] (c_inf, not |V_inf|, so that it holds at rest). The
   /// convergence tests of solveSteady and step use this norm.
@@ -80,7 +85,7 @@ struct IterationRecord {
   double time = 0;
   double residual = 0;  ///< ResidualNorms::max [1/s]
   double cfl = 0;
-  std::array<double, 5> residuals{};  ///< ResidualNorms::rms, every equation
+  std::array<double, kNVar> residuals{};  ///< ResidualNorms::rms, every equation
 };
 
 struct Loads {
@@ -92,15 +97,23 @@ struct Loads {
 
 class Solver {
  public:
-  /// Takes the mesh (nodes are renumbered for locality); every marker needs a boundary kind
-  /// from `boundaries` (marker name -> kind) before solving.
+  /// Takes the mesh (nodes are renumbered for locality); every marker needs a boundary
+  /// condition (setBoundary) before solving. Invalid options throw ConfigurationError.
   Solver(Mesh mesh, const SolverOptions& opt, const FreeStream& inf);
 
   void setBoundary(const std::string& marker, BoundaryKind kind);
+  /// A changing flight condition: the far-field and inflow states, AUSM+-up's reference Mach
+  /// number and the limiter's reference values follow (the state is not touched).
+  void setFreeStream(const FreeStream& inf);
+  /// Options that can change during a run (schemes, CFL, threads, loops); the orderings
+  /// (edge_group_size, sweep) are fixed at construction and must not differ.
+  void setOptions(const SolverOptions& opt);
   /// Uniform free-stream initial state.
   void initializeFreeStream();
   /// Initial state from a function of position returning primitive (rho, u, v, w, p).
   void initialize(const std::function<void(const Vec3& x, double* W)>& f);
+  /// Conservative state, kNVar per node (solver numbering).
+  void setState(const std::vector<double>& U);
 
   struct SteadyResult {
     int iterations = 0;
@@ -113,7 +126,7 @@ class Solver {
   SteadyResult solveSteady(int max_iter, double orders,
                            const std::function<void(const IterationRecord&)>& monitor = {});
 
-  /// Begin physical-time stepping from the current state (time levels n, n-1 := current).
+  /// Begin physical-time stepping from the current state and grid (levels n, n-1 := current).
   void startUnsteady(double t0 = 0);
   struct StepResult {
     int inner = 0;
@@ -121,70 +134,88 @@ class Solver {
     ResidualNorms norms;                 ///< every equation, last inner iteration
   };
   /// One physical step of dual time stepping (BDF1 on the first step, variable-step BDF2
-  /// afterwards); inner LU-SGS iterations until the unsteady residual falls by `orders`
-  /// decades or max_inner iterations.
+  /// afterwards) to the grid set by setNextPositions/setNextRigidTransform (or the grid of
+  /// level n if none was set); inner LU-SGS iterations until the unsteady residual falls by
+  /// `orders` decades or max_inner iterations. Throws flexflight::StepFailure (non-finite
+  /// residual, non-physical state that no CFL reduction cures, unconverged inner iterations
+  /// with fail_unconverged) naming the node, with the state and grid of before the step kept.
   StepResult step(double dt, int max_inner, double orders);
   double time() const { return time_; }
 
-  /// Moving-grid entry point: new node positions (3 per node, solver numbering); grid
-  /// velocity fluxes (dual-face and boundary) may be set in dual() afterwards.
+  /// Places the grid at new node positions (3 per node, solver numbering) at every time level:
+  /// a different grid, not a motion (no grid velocity).
   void setNodePositions(const std::vector<double>& x);
+  /// Moving grid: node positions at the end of the next step (level n+1). Metrics, volumes,
+  /// least-squares matrices and swept volumes are recomputed; the grid fluxes of the step
+  /// follow from the swept volumes (discrete GCL exact). A tangled grid throws StepFailure.
+  void setNextPositions(const std::vector<double>& x);
+  /// Moving grid, rigid: level n+1 is T applied to the reference grid (Mesh::x in solver
+  /// numbering, or the last setNodePositions); metrics are rotated, not recomputed.
+  void setNextRigidTransform(const RigidTransform& T);
 
-  /// Residual of the spatial operator at the current state (5 per node, per control volume).
+  /// Residual of the spatial operator at the current state (kNVar per node, per control volume).
   const std::vector<double>& residual();
   ResidualNorms residualNorms(const std::vector<double>& R) const;
 
   Loads loads(const std::vector<std::string>& markers, const Vec3& ref_point, double p_ref) const;
 
-  /// Everything that evolves in time (for FMU state get/set and implicit-coupling rollback).
+  /// Everything that evolves in time (for FMU state get/set and implicit-coupling rollback):
+  /// U at three levels, the geometry's positions, volumes, swept volumes and grid fluxes.
   struct TimeState {
-    std::vector<double> U, U_n, U_nm1, vol_n, vol_nm1, xyz, vg_n, bv_vg_n;
+    std::vector<double> U, U_n, U_nm1;
+    Geometry::Levels geometry;
     double time = 0, dt_prev = 0;
     int n_steps = 0;
+    /// Bytes of the state (same binary, same platform), e.g. for fmi2SerializeFMUstate.
+    void write(ByteWriter& w) const;
+    static TimeState read(ByteReader<ConfigurationError>& r);
   };
   TimeState saveState() const;
   /// Restores a saved state bitwise (node positions and grid velocities included).
   void loadState(const TimeState& st);
 
-  const Mesh& mesh() const { return mesh_; }
-  const DualMesh& dual() const { return dual_; }
-  DualMesh& dual() { return dual_; }
+  const Mesh& mesh() const { return geom_.mesh(); }
+  const Geometry& geometry() const { return geom_; }
+  const DualMesh& dual() const { return geom_.dual(); }
   const SolverOptions& options() const { return opt_; }
-  SolverOptions& options() { return opt_; }
   const FreeStream& freeStream() const { return inf_; }
-  /// Conservative state (rho, rho u, rho v, rho w, rho E), 5 per node.
+  const IdealGas& gas() const { return gas_; }
+  const Partition& partition() const { return part_; }
+  /// Conservative state (rho, rho u, rho v, rho w, rho E), kNVar per node.
   const std::vector<double>& state() const { return U_; }
-  std::vector<double>& state() { return U_; }
   void primitive(int node, double* W) const;
   double pressure(int node) const;
 
  private:
-  void updateGeometry();
+  void applyOptions();
   void computePrimitives(const double* U);
-  void computeGradients();
-  void computeLimiter();
   void computeResidual(const double* U, double* R);
-  void edgeFlux(int e, bool second, bool limited, double* F);
-  void boundaryFlux(int bv, const double* W, double* F, double& lambda) const;
-  /// LU-SGS sweeps: solves (D + L + U) dU = -R with D = V/dtau + omega/2 sum(lambda) + diag_extra*V.
-  void lusgs(double cfl, const double* R, double diag_extra);
+  void assembleEdges(double* R);
+  void addBoundaryFluxes(double* R);
+  /// U += dU unless a node would get a non-positive density or pressure (returns its index).
+  int applyUpdate();
+  std::string describeNode(int node) const;
   /// Message naming the first node whose residual is not finite, with its position and state.
   std::string nonFiniteResidual(const std::vector<double>& R) const;
-  bool applyUpdate();
 
-  Mesh mesh_;
-  DualMesh dual_;
+  Geometry geom_;
   SolverOptions opt_;
+  IdealGas gas_;
   FreeStream inf_;
   FluxParams fpar_;
-  double W_inf_[5];
-  std::vector<BoundaryKind> marker_kind_;
-  std::vector<char> marker_set_;
+  double W_inf_[kNVar];
+  double W_ref_[kNVar];  // limiter reference magnitudes (rho, c, c, c, p) of the free stream
+  std::vector<std::unique_ptr<BoundaryCondition>> bc_;  // per marker
+  bool any_strong_ = false;
+  Reconstruction rec_;
+  std::vector<std::unique_ptr<EdgeTerm>> edge_terms_;
+  std::unique_ptr<LinearSolver> linear_;
+  Partition part_;
+  std::shared_ptr<const Communicator> comm_;
 
-  std::vector<double> U_, R_, dU_, W_, grad_, phi_, Wmin_, Wmax_;
-  std::vector<double> lsq_inv_;          // 6 per node: symmetric inverse of sum d d^T
+  std::vector<double> U_, R_, dU_, W_;
   std::vector<double> lam_edge_, lam_node_, flux_edge_;
-  std::vector<double> U_n_, U_nm1_, vol_n_, vol_nm1_, Rt_;
+  std::vector<double> U_n_, U_nm1_, Rt_, U_start_;
   double time_ = 0, dt_prev_ = 0;
   int n_steps_ = 0;
 };

@@ -1,0 +1,42 @@
+#pragma once
+// Boundary conditions, one object per kind. Each gives the weak flux through a boundary
+// vertex's outward area vector (the Euler conditions are all weak), its contribution to the
+// implicit diagonal, and the strong rows it imposes on the node's equations (none of the
+// Euler conditions has any; the no-slip wall of the viscous model will).
+#include <memory>
+#include <string>
+
+#include "flexflight/aero/gas.hpp"
+
+namespace flexflight::aero {
+
+enum class BoundaryKind { FarField, SlipWall, Symmetry, SupersonicInflow, SupersonicOutflow };
+/// farfield, wall (slip_wall), symmetry, supersonic_inflow, supersonic_outflow; throws
+/// flexflight::ConfigurationError listing them.
+BoundaryKind boundaryKindFromName(const std::string& name);
+
+/// What a boundary condition reads besides the interior state.
+struct BoundaryContext {
+  const IdealGas& gas;
+  const double* W_inf;  ///< free stream, primitive
+};
+
+class BoundaryCondition {
+ public:
+  virtual ~BoundaryCondition() = default;
+  virtual BoundaryKind kind() const = 0;
+  /// Flux Phi_b through S (outward, grid flux vg = v_g.S) for the interior state W (primitive);
+  /// lambda: spectral radius |V.S - vg| + c |S| of the interior state.
+  virtual void weakFlux(const double* W, const double* S, double vg, const BoundaryContext& c, double* F,
+                        double& lambda) const = 0;
+  /// Contribution of the vertex to the node's implicit diagonal (sum of spectral radii).
+  virtual double implicitDiagonal(double lambda) const { return lambda; }
+  /// Whether the condition replaces equations of its nodes (Dirichlet rows), and how: the
+  /// residual row R_row (kNVar values) is overwritten.
+  virtual bool hasStrongRows() const { return false; }
+  virtual void strongRows(const double* /*W*/, double* /*R_row*/) const {}
+};
+
+std::unique_ptr<BoundaryCondition> makeBoundaryCondition(BoundaryKind kind);
+
+}  // namespace flexflight::aero

@@ -1,0 +1,125 @@
+// The Euler boundary conditions (weak, through the boundary flux at the node).
+#include "flexflight/aero/boundary.hpp"
+
+#include <cmath>
+
+#include "flexflight/aero/flux.hpp"
+#include "flexflight/errors.hpp"
+
+namespace flexflight::aero {
+
+BoundaryKind boundaryKindFromName(const std::string& n) {
+  if (n == "farfield") return BoundaryKind::FarField;
+  if (n == "wall" || n == "slip_wall") return BoundaryKind::SlipWall;
+  if (n == "symmetry") return BoundaryKind::Symmetry;
+  if (n == "supersonic_inflow") return BoundaryKind::SupersonicInflow;
+  if (n == "supersonic_outflow") return BoundaryKind::SupersonicOutflow;
+  throw ConfigurationError("boundary kind '" + n +
+                           "' is unknown; use farfield, wall, symmetry, supersonic_inflow or supersonic_outflow");
+}
+
+namespace {
+
+inline double spectralRadius(const double* W, const double* S, double vg, const IdealGas& gas, double& A, double& c,
+                             double& Vn) {
+  A = std::sqrt(S[0] * S[0] + S[1] * S[1] + S[2] * S[2]);
+  c = gas.soundSpeed(W[0], W[4]);
+  Vn = W[1] * S[0] + W[2] * S[1] + W[3] * S[2];
+  return std::fabs(Vn - vg) + c * A;
+}
+
+// Slip wall and symmetry plane: no flow through the (moving) face; only the pressure acts, and
+// does work v_g.S p.
+class SlipWall final : public BoundaryCondition {
+ public:
+  explicit SlipWall(BoundaryKind k) : kind_(k) {}
+  BoundaryKind kind() const override { return kind_; }
+  void weakFlux(const double* W, const double* S, double vg, const BoundaryContext& c, double* F,
+                double& lambda) const override {
+    double A, ci, Vn;
+    lambda = spectralRadius(W, S, vg, c.gas, A, ci, Vn);
+    F[0] = 0;
+    F[1] = W[4] * S[0];
+    F[2] = W[4] * S[1];
+    F[3] = W[4] * S[2];
+    F[4] = W[4] * vg;
+  }
+
+ private:
+  BoundaryKind kind_;
+};
+
+class SupersonicInflow final : public BoundaryCondition {
+ public:
+  BoundaryKind kind() const override { return BoundaryKind::SupersonicInflow; }
+  void weakFlux(const double* W, const double* S, double vg, const BoundaryContext& c, double* F,
+                double& lambda) const override {
+    double A, ci, Vn;
+    lambda = spectralRadius(W, S, vg, c.gas, A, ci, Vn);
+    physicalFlux(c.W_inf, S, vg, c.gas, F);
+  }
+};
+
+class SupersonicOutflow final : public BoundaryCondition {
+ public:
+  BoundaryKind kind() const override { return BoundaryKind::SupersonicOutflow; }
+  void weakFlux(const double* W, const double* S, double vg, const BoundaryContext& c, double* F,
+                double& lambda) const override {
+    double A, ci, Vn;
+    lambda = spectralRadius(W, S, vg, c.gas, A, ci, Vn);
+    physicalFlux(W, S, vg, c.gas, F);
+  }
+};
+
+// Characteristic far field: Riemann invariants normal to the boundary (relative to the grid),
+// R+ from the interior, R- from the free stream; entropy and tangential velocity upwind.
+class FarField final : public BoundaryCondition {
+ public:
+  BoundaryKind kind() const override { return BoundaryKind::FarField; }
+  void weakFlux(const double* Wi, const double* S, double vg, const BoundaryContext& c, double* F,
+                double& lambda) const override {
+    const IdealGas& gas = c.gas;
+    const double* Wo = c.W_inf;
+    double A, ci, Vni;
+    lambda = spectralRadius(Wi, S, vg, gas, A, ci, Vni);
+    const double nx = S[0] / A, ny = S[1] / A, nz = S[2] / A, vgu = vg / A;
+    const double qi = Vni / A - vgu;
+    const double qo = Wo[1] * nx + Wo[2] * ny + Wo[3] * nz - vgu;
+    const double co = gas.soundSpeed(Wo[0], Wo[4]);
+    if (qo <= -co) {  // supersonic inflow
+      physicalFlux(Wo, S, vg, gas, F);
+      return;
+    }
+    if (qi >= ci) {  // supersonic outflow
+      physicalFlux(Wi, S, vg, gas, F);
+      return;
+    }
+    const double Rp = qi + gas.riemannTerm(ci), Rm = qo - gas.riemannTerm(co);
+    const double qb = 0.5 * (Rp + Rm), cb = gas.soundSpeedFromInvariants(Rp, Rm);
+    const double* Wu = qb < 0 ? Wo : Wi;
+    const double qu = qb < 0 ? qo : qi;
+    const double s = gas.entropy(Wu[0], Wu[4]);
+    double Wb[kNVar];
+    Wb[0] = gas.densityFromSoundSpeed(cb, s);
+    Wb[1] = Wu[1] + (qb - qu) * nx;
+    Wb[2] = Wu[2] + (qb - qu) * ny;
+    Wb[3] = Wu[3] + (qb - qu) * nz;
+    Wb[4] = gas.pressureFromSoundSpeed(Wb[0], cb);
+    physicalFlux(Wb, S, vg, gas, F);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<BoundaryCondition> makeBoundaryCondition(BoundaryKind kind) {
+  switch (kind) {
+    case BoundaryKind::FarField: return std::make_unique<FarField>();
+    case BoundaryKind::SlipWall:
+    case BoundaryKind::Symmetry: return std::make_unique<SlipWall>(kind);
+    case BoundaryKind::SupersonicInflow: return std::make_unique<SupersonicInflow>();
+    case BoundaryKind::SupersonicOutflow: return std::make_unique<SupersonicOutflow>();
+  }
+  throw ConfigurationError("unknown boundary kind");
+}
+
+}  // namespace flexflight::aero

@@ -1,0 +1,207 @@
+// Drivers: local pseudo-time stepping for steady runs, dual time stepping with variable-step
+// BDF2 for unsteady ones (the linear solver behind LinearSolver, the grid motion in Geometry);
+// the state update with its positivity check; save/restore of the time state.
+#include <cmath>
+
+#include "flexflight/aero/solver.hpp"
+#include "flexflight/errors.hpp"
+
+namespace flexflight::aero {
+namespace {
+
+// BDF weights of U^{n+1}, U^n, U^{n-1}: BDF1 on the first step, then variable-step BDF2 with
+// w = dt_n / dt_{n-1}; c1 = c0 + c2, so that a constant state has zero time derivative.
+struct BdfWeights {
+  double c0 = 1, c1 = 1, c2 = 0;
+  BdfWeights(int n_steps, double dt, double dt_prev) {
+    if (n_steps > 0) {
+      const double w = dt / dt_prev;
+      c0 = (1 + 2 * w) / (1 + w);
+      c1 = 1 + w;
+      c2 = w * w / (1 + w);
+    }
+  }
+};
+
+}  // namespace
+
+int Solver::applyUpdate() {
+  const int n = geom_.nNodes();
+  int bad = n;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads) reduction(min : bad)
+  for (int i = 0; i < n; ++i) {
+    double U[kNVar];
+    for (int k = 0; k < kNVar; ++k) U[k] = U_[kNVar * i + k] + dU_[kNVar * i + k];
+    if (!(U[0] > 0) || !(gas_.pressure(U) > 0)) bad = std::min(bad, i);
+  }
+  if (bad < n) return bad;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+  for (int i = 0; i < kNVar * n; ++i) U_[i] += dU_[i];
+  return -1;
+}
+
+Solver::SteadyResult Solver::solveSteady(int max_iter, double orders,
+                                         const std::function<void(const IterationRecord&)>& monitor) {
+  SteadyResult out;
+  double cfl = opt_.cfl, cap = opt_.cfl_max;
+  for (int it = 0; it <= max_iter; ++it) {
+    computeResidual(U_.data(), R_.data());
+    out.norms = residualNorms(R_);
+    const double res = out.norms.max;
+    if (!std::isfinite(res))
+      throw StepFailure("steady solve, iteration " + std::to_string(it) + ": " + nonFiniteResidual(R_) +
+                        " (a non-physical state there means the CFL is too large: cfl=" + std::to_string(cfl) + ")");
+    if (it == 0) out.residual0 = res;
+    out.residual = res;
+    out.iterations = it;
+    if (monitor) monitor({it, time_, res, cfl, out.norms.rms});
+    if (res <= out.residual0 * std::pow(10.0, -orders) || res == 0) {
+      out.converged = true;
+      break;
+    }
+    if (it == max_iter) break;
+    linear_->solve({geom_.dual(), gas_, U_.data(), lam_edge_.data(), lam_node_.data(), cfl, 0.0, opt_.threads},
+                   R_.data(), dU_.data());
+    if (applyUpdate() >= 0) {
+      // Non-physical update: retry from the same state with a smaller CFL and lower ceiling.
+      cap = std::max(0.5, 0.5 * cfl);
+      cfl = std::max(0.5, 0.25 * cfl);
+      continue;
+    }
+    cfl = std::min(cap, cfl * opt_.cfl_growth);
+  }
+  return out;
+}
+
+void Solver::startUnsteady(double t0) {
+  time_ = t0;
+  n_steps_ = 0;
+  dt_prev_ = 0;
+  U_n_ = U_;
+  U_nm1_ = U_;
+  geom_.resetLevels();
+  Rt_.assign(U_.size(), 0.0);
+}
+
+Solver::StepResult Solver::step(double dt, int max_inner, double orders) {
+  if (!(dt > 0)) throw ConfigurationError("time step must be positive, got " + std::to_string(dt));
+  if (U_n_.size() != U_.size()) {  // first step without startUnsteady(): levels from the current state
+    U_n_ = U_;
+    U_nm1_ = U_;
+    Rt_.assign(U_.size(), 0.0);
+  }
+  const BdfWeights b(n_steps_, dt, dt_prev_);
+  geom_.computeGridFluxes(b.c0, b.c2, dt);
+  U_start_ = U_;
+  auto fail = [&](const std::string& cause, int node) {
+    U_ = U_start_;
+    throw StepFailure("aero step at t=" + std::to_string(time_) + " (dt=" + std::to_string(dt) + "): " + cause +
+                      (node >= 0 ? " at " + describeNode(node) : std::string()) +
+                      "; the state before the step is kept (retry with a smaller step)");
+  };
+  const int n = geom_.nNodes();
+  const std::vector<double>& V1 = geom_.volume();
+  const std::vector<double>& Vn = geom_.volumeN();
+  const std::vector<double>& Vnm1 = geom_.volumeNm1();
+  StepResult out;
+  double cfl = opt_.cfl_inner;
+  bool converged = false;
+  for (int k = 0; k <= max_inner; ++k) {
+    computeResidual(U_.data(), R_.data());
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+    for (int i = 0; i < n; ++i)
+      for (int q = 0; q < kNVar; ++q) {
+        const int a = kNVar * i + q;
+        Rt_[a] = R_[a] + (b.c0 * V1[i] * U_[a] - b.c1 * Vn[i] * U_n_[a] + b.c2 * Vnm1[i] * U_nm1_[a]) / dt;
+      }
+    out.norms = residualNorms(Rt_);
+    const double res = out.norms.max;
+    if (!std::isfinite(res))
+      fail("inner iteration " + std::to_string(k) + ": " + nonFiniteResidual(Rt_) +
+               " (a non-physical state there means dt or cfl_inner is too large)",
+           -1);
+    if (k == 0) out.residual0 = res;
+    out.residual = res;
+    out.inner = k;
+    converged = res <= out.residual0 * std::pow(10.0, -orders) || res == 0;
+    if (converged || k == max_inner) break;
+    linear_->solve({geom_.dual(), gas_, U_.data(), lam_edge_.data(), lam_node_.data(), cfl, b.c0 / dt, opt_.threads},
+                   Rt_.data(), dU_.data());
+    const int bad = applyUpdate();
+    if (bad >= 0) {
+      if (cfl <= 0.5) fail("negative density or pressure that no CFL reduction avoids", bad);
+      cfl = std::max(0.5, 0.5 * cfl);
+    }
+  }
+  if (!converged && opt_.fail_unconverged) {
+    int worst = 0;
+    for (int i = 1; i < n; ++i)
+      if (std::fabs(Rt_[kNVar * i] / V1[i]) > std::fabs(Rt_[kNVar * worst] / V1[worst])) worst = i;
+    fail("inner iterations did not converge " + std::to_string(orders) + " decades in " + std::to_string(max_inner) +
+             " iterations (largest residual",
+         worst);
+  }
+  U_nm1_.swap(U_n_);
+  U_n_ = U_;
+  geom_.advance();
+  time_ += dt;
+  dt_prev_ = dt;
+  ++n_steps_;
+  return out;
+}
+
+Solver::TimeState Solver::saveState() const {
+  TimeState st;
+  st.U = U_;
+  st.U_n = U_n_;
+  st.U_nm1 = U_nm1_;
+  st.geometry = geom_.levels();
+  st.time = time_;
+  st.dt_prev = dt_prev_;
+  st.n_steps = n_steps_;
+  return st;
+}
+
+void Solver::loadState(const TimeState& st) {
+  if (st.U.size() != U_.size())
+    throw ConfigurationError("loadState: state of a different mesh (" + std::to_string(st.U.size() / kNVar) +
+                             " nodes, this solver has " + std::to_string(geom_.nNodes()) + ")");
+  geom_.setLevels(st.geometry);
+  U_ = st.U;
+  U_n_ = st.U_n;
+  U_nm1_ = st.U_nm1;
+  time_ = st.time;
+  dt_prev_ = st.dt_prev;
+  n_steps_ = st.n_steps;
+  if (Rt_.size() != U_.size()) Rt_.assign(U_.size(), 0.0);
+}
+
+void Solver::TimeState::write(ByteWriter& w) const {
+  for (const auto* v : {&U, &U_n, &U_nm1, &geometry.x_np1, &geometry.x_n, &geometry.x_nm1, &geometry.vol_n,
+                        &geometry.vol_nm1, &geometry.swept_e, &geometry.swept_b, &geometry.swept_e_prev,
+                        &geometry.swept_b_prev, &geometry.vg_n, &geometry.bv_vg_n})
+    w.put(*v);
+  w.put(geometry.moving);
+  w.put(geometry.rigid);
+  w.put(geometry.rigid_T);
+  w.put(time);
+  w.put(dt_prev);
+  w.put(n_steps);
+}
+
+Solver::TimeState Solver::TimeState::read(ByteReader<ConfigurationError>& r) {
+  TimeState st;
+  for (auto* v : {&st.U, &st.U_n, &st.U_nm1, &st.geometry.x_np1, &st.geometry.x_n, &st.geometry.x_nm1,
+                  &st.geometry.vol_n, &st.geometry.vol_nm1, &st.geometry.swept_e, &st.geometry.swept_b,
+                  &st.geometry.swept_e_prev, &st.geometry.swept_b_prev, &st.geometry.vg_n, &st.geometry.bv_vg_n})
+    r.get(*v);
+  r.get(st.geometry.moving);
+  r.get(st.geometry.rigid);
+  r.get(st.geometry.rigid_T);
+  r.get(st.time);
+  r.get(st.dt_prev);
+  r.get(st.n_steps);
+  return st;
+}
+
+}  // namespace flexflight::aero
