@@ -298,7 +298,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     }
     ScenarioOptions so;
     so.fmuDir = opt.fmuDir ? *opt.fmuDir : fs::path(FLEXFLIGHT_DEFAULT_FMU_DIR);
-    const Scenario sc = readScenario(opt.scenario, so);
+    Scenario sc = readScenario(opt.scenario, so);
 
     // One unpacked FMU per file, one instance per component.
     std::map<fs::path, std::shared_ptr<Fmu>> fmus;
@@ -313,6 +313,7 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
       }
       vars[c.name] = &slaves.back()->variables();
     }
+    expandVectorConnections(sc, vars);
     validateScenario(sc, vars);
 
     std::map<std::string, std::size_t> index;

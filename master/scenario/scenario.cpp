@@ -187,14 +187,37 @@ Component readComponent(xmlNode* n, const fs::path& ssd, const ScenarioOptions& 
   return c;
 }
 
-// ssc:Annotation of type org.flexflight.master anywhere in the document.
-void findMasterAnnotations(xmlNode* n, std::vector<xmlNode*>& out) {
+// ssc:Annotation elements of the given type anywhere in the document.
+void findAnnotations(xmlNode* n, const char* type, std::vector<xmlNode*>& out) {
   for (xmlNode* c : xml::children(n)) {
-    if (xml::is(c, kSscNamespace, "Annotation") && xml::attr(c, "type") == std::string(kMasterAnnotationType))
+    if (xml::is(c, kSscNamespace, "Annotation") && xml::attr(c, "type") == std::string(type))
       out.push_back(c);
     else
-      findMasterAnnotations(c, out);
+      findAnnotations(c, type, out);
   }
+}
+
+// <ff:VectorConnection startElement=.. startConnector=.. endElement=.. endConnector=../>
+// children of an org.flexflight.connections annotation.
+std::vector<Connection> readVectorConnections(xmlNode* annotation, const fs::path& ssd) {
+  std::vector<Connection> out;
+  for (xmlNode* e : xml::children(annotation)) {
+    Connection k;
+    k.where = where(ssd, e);
+    if (xml::localName(e) != "VectorConnection")
+      fail(k.where, std::string("annotation ") + kConnectionsAnnotationType +
+                        " holds <ff:VectorConnection .../> elements, found <" + xml::qualifiedName(e) + ">");
+    for (const auto& a : xml::attrNames(e))
+      if (a != "startElement" && a != "startConnector" && a != "endElement" && a != "endConnector")
+        fail(k.where, "ff:VectorConnection: unknown attribute '" + a +
+                          "' (known: startElement, startConnector, endElement, endConnector)");
+    k.startElement = required(e, "startElement", k.where);
+    k.startConnector = required(e, "startConnector", k.where);
+    k.endElement = required(e, "endElement", k.where);
+    k.endConnector = required(e, "endConnector", k.where);
+    out.push_back(std::move(k));
+  }
+  return out;
 }
 
 MasterSettings readMaster(xmlNode* annotation, const fs::path& ssd) {
@@ -328,12 +351,21 @@ Scenario readScenario(const fs::path& ssdFile, const ScenarioOptions& options) {
     it->parameters.push_back(p);
   }
 
-  for (const auto& k : sc.connections)
-    for (const auto* e : {&k.startElement, &k.endElement})
-      if (!sc.find(*e)) fail(k.where, "connection " + k.str() + ": unknown component '" + *e + "'");
+  std::vector<xmlNode*> vectorAnnotations;
+  findAnnotations(root, kConnectionsAnnotationType, vectorAnnotations);
+  for (xmlNode* a : vectorAnnotations) {
+    auto v = readVectorConnections(a, ssdFile);
+    sc.vectorConnections.insert(sc.vectorConnections.end(), v.begin(), v.end());
+  }
+  for (const auto* list : {&sc.connections, &sc.vectorConnections})
+    for (const auto& k : *list)
+      for (const auto* e : {&k.startElement, &k.endElement})
+        if (!sc.find(*e))
+          fail(k.where, std::string(list == &sc.connections ? "connection " : "vector connection ") + k.str() +
+                            ": unknown component '" + *e + "'");
 
   std::vector<xmlNode*> annotations;
-  findMasterAnnotations(root, annotations);
+  findAnnotations(root, kMasterAnnotationType, annotations);
   if (annotations.size() > 1)
     fail(where(ssdFile, annotations[1]), std::string("second annotation of type ") + kMasterAnnotationType + " (only one allowed)");
   if (!annotations.empty()) sc.master = readMaster(annotations[0], ssdFile);

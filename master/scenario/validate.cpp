@@ -1,4 +1,7 @@
-// Scenario checks that need the FMUs' model descriptions (variable names, types, causality).
+// Scenario checks that need the FMUs' model descriptions (variable names, types, causality),
+// and the expansion of vector connections, which needs them too.
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 
 #include "flexflight/master/error.hpp"
@@ -29,7 +32,71 @@ std::string article(Causality c) {
   return (s[0] == 'i' || s[0] == 'o' ? "an " : "a ") + s;
 }
 
+// The elements of the vector `base` of one component: the suffixes s ("[3]", ".x", "[1].dz") of
+// its variables named base + s, s starting with '[' or '.', in index order ([2] before [10]).
+std::vector<std::string> elementSuffixes(const std::vector<VariableDescription>& vars, const std::string& base) {
+  std::vector<std::string> out;
+  for (const auto& v : vars)
+    if (v.name.size() > base.size() && v.name.compare(0, base.size(), base) == 0 &&
+        (v.name[base.size()] == '[' || v.name[base.size()] == '.'))
+      out.push_back(v.name.substr(base.size()));
+  auto index = [](const std::string& s) { return s[0] == '[' ? std::strtol(s.c_str() + 1, nullptr, 10) : -1L; };
+  std::stable_sort(out.begin(), out.end(), [&](const std::string& a, const std::string& b) {
+    const long ia = index(a), ib = index(b);
+    return ia != ib ? ia < ib : (ia >= 0 ? false : a < b);
+  });
+  return out;
+}
+
+// "eta[1] .. eta[16]" (16 elements)
+std::string describeElements(const std::string& base, const std::vector<std::string>& suffixes) {
+  std::string s = std::to_string(suffixes.size()) + (suffixes.size() == 1 ? " element (" : " elements (");
+  s += base + suffixes.front();
+  if (suffixes.size() > 2)
+    s += " .. ";
+  else if (suffixes.size() == 2)
+    s += ", ";
+  if (suffixes.size() > 1) s += base + suffixes.back();
+  return s + ")";
+}
+
 }  // namespace
+
+void expandVectorConnections(Scenario& sc, const ComponentVariables& all) {
+  for (const auto& k : sc.vectorConnections) {
+    const std::string ctx = "vector connection " + k.str() + ": ";
+    std::vector<std::string> sides[2];
+    const std::string* comp[2] = {&k.startElement, &k.endElement};
+    const std::string* base[2] = {&k.startConnector, &k.endConnector};
+    for (int i = 0; i < 2; ++i) {
+      const auto& vars = varsOf(all, *comp[i], k.where);
+      sides[i] = elementSuffixes(vars, *base[i]);
+      if (sides[i].empty()) {
+        if (findVariable(vars, *base[i]))
+          fail(k.where, ctx + *comp[i] + "." + *base[i] + " is a scalar variable; connect it with an ssd:Connection");
+        fail(k.where, ctx + "component '" + *comp[i] + "' has no vector '" + *base[i] + "' (no variable " + *base[i] +
+                          "[...] or " + *base[i] + ".<field>)");
+      }
+    }
+    if (sides[0] != sides[1]) {
+      std::string why = k.startElement + "." + k.startConnector + " has " +
+                        describeElements(k.startConnector, sides[0]) + ", " + k.endElement + "." + k.endConnector +
+                        " has " + describeElements(k.endConnector, sides[1]);
+      if (sides[0].size() == sides[1].size()) {
+        for (const auto& s : sides[0])
+          if (std::find(sides[1].begin(), sides[1].end(), s) == sides[1].end()) {
+            why += "; " + k.endElement + " has no " + k.endConnector + s;
+            break;
+          }
+        fail(k.where, ctx + "the elements differ: " + why);
+      }
+      fail(k.where, ctx + "lengths differ: " + why);
+    }
+    for (const auto& s : sides[0])
+      sc.connections.push_back({k.startElement, k.startConnector + s, k.endElement, k.endConnector + s, k.where});
+  }
+  sc.vectorConnections.clear();
+}
 
 const VariableDescription* findVariable(const std::vector<VariableDescription>& vars, const std::string& name) {
   for (const auto& v : vars)

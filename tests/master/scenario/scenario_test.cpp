@@ -61,7 +61,10 @@ class ScenarioTest : public ::testing::Test {
                    const ComponentVariables* vars = nullptr) {
     try {
       Scenario sc = readScenario(ssd);
-      if (vars) validateScenario(sc, *vars);
+      if (vars) {
+        expandVectorConnections(sc, *vars);
+        validateScenario(sc, *vars);
+      }
       FAIL() << "no error for " << ssd;
     } catch (const Error& e) {
       const std::string msg = e.what();
@@ -319,4 +322,105 @@ TEST_F(ScenarioTest, MasterAnnotationErrors) {
   expectError(d, d, 12, {"stepSize=-0.1 must be > 0"});
   const auto e = withMaster("e.ssd", "<ff:Master outputs=\"mass1.x,mass1.speed\"/>");
   expectError(e, e, 12, {"mass1.speed", "no variable 'speed'"}, &mass1_);
+}
+
+// Vector connections (annotation org.flexflight.connections): structure-like and aero-like
+// components with eta[1..N] (N = 12 and, for the mismatch, 8) and F.x/y/z.
+namespace {
+std::vector<VariableDescription> vectorVars(const char* etaCausality, int n, bool withF) {
+  using fftest::variable;
+  const Causality c = std::string(etaCausality) == "output" ? Causality::output : Causality::input;
+  std::vector<VariableDescription> v;
+  unsigned vr = 0;
+  // Declared out of index order on purpose: the expansion orders by index ([2] before [10]).
+  for (int i = n; i >= 1; --i) v.push_back(variable("eta[" + std::to_string(i) + "]", vr++, c));
+  v.push_back(variable("eta_dot[1]", vr++, c));  // shares the prefix "eta", not an element of eta
+  v.push_back(variable("eta0", vr++, Causality::parameter));
+  if (withF)
+    for (const char* f : {".x", ".y", ".z"})
+      v.push_back(variable(std::string("F") + f, vr++, c == Causality::output ? Causality::input : Causality::output));
+  return v;
+}
+
+std::string vectorScenario(const std::string& vectorConnections) {
+  return std::string(kHead) +
+         "  <ssd:System name=\"root\">\n"                                               // 7
+         "    <ssd:Elements>\n"                                                         // 8
+         "      <ssd:Component name=\"structure\" source=\"mass.fmu\"/>\n"              // 9
+         "      <ssd:Component name=\"aero\" source=\"spring.fmu\"/>\n"                 // 10
+         "    </ssd:Elements>\n"                                                        // 11
+         "    <ssd:Annotations><ssc:Annotation type=\"org.flexflight.connections\">\n"  // 12
+         "      " +
+         vectorConnections +
+         "\n"  // 13
+         "    </ssc:Annotation></ssd:Annotations>\n"
+         "  </ssd:System>\n"
+         "</ssd:SystemStructureDescription>\n";
+}
+}  // namespace
+
+TEST_F(ScenarioTest, VectorConnectionsExpandElementByElement) {
+  const auto structure = vectorVars("output", 12, true), aero = vectorVars("input", 12, true);
+  const ComponentVariables vars{{"structure", &structure}, {"aero", &aero}};
+  const auto ssd =
+      write("vec.ssd", vectorScenario("<ff:VectorConnection startElement=\"structure\" startConnector=\"eta\" "
+                                      "endElement=\"aero\" endConnector=\"eta\"/>\n"
+                                      "      <ff:VectorConnection startElement=\"aero\" startConnector=\"F\" "
+                                      "endElement=\"structure\" endConnector=\"F\"/>"));
+  Scenario sc = readScenario(ssd);
+  ASSERT_EQ(sc.vectorConnections.size(), 2u);
+  EXPECT_TRUE(sc.connections.empty());
+  expandVectorConnections(sc, vars);
+  validateScenario(sc, vars);
+  EXPECT_TRUE(sc.vectorConnections.empty());
+  ASSERT_EQ(sc.connections.size(), 15u);  // 12 etas (not eta_dot, not eta0) + F.x/y/z
+  for (int i = 0; i < 12; ++i) {
+    const auto& k = sc.connections[i];
+    const std::string e = "eta[" + std::to_string(i + 1) + "]";
+    EXPECT_EQ(k.str(), "structure." + e + " -> aero." + e);
+    EXPECT_EQ(k.where.line, 13);
+  }
+  EXPECT_EQ(sc.connections[12].str(), "aero.F.x -> structure.F.x");
+  EXPECT_EQ(sc.connections[14].str(), "aero.F.z -> structure.F.z");
+  EXPECT_EQ(sc.connections[14].where.line, 14);
+}
+
+TEST_F(ScenarioTest, VectorConnectionErrorsNameBothSides) {
+  const auto structure = vectorVars("output", 12, true), aero8 = vectorVars("input", 8, true);
+  const ComponentVariables vars{{"structure", &structure}, {"aero", &aero8}};
+  auto vc = [&](const std::string& name, const std::string& a, const std::string& b, const std::string& extra = "") {
+    return write(name, vectorScenario("<ff:VectorConnection startElement=\"structure\" startConnector=\"" + a +
+                                      "\" endElement=\"aero\" endConnector=\"" + b + "\"" + extra + "/>"));
+  };
+  const auto len = vc("len.ssd", "eta", "eta");
+  expectError(len, len, 13,
+              {"vector connection structure.eta -> aero.eta: lengths differ",
+               "structure.eta has 12 elements (eta[1] .. eta[12])", "aero.eta has 8 elements (eta[1] .. eta[8])"},
+              &vars);
+  const auto none = vc("none.ssd", "zeta", "eta");
+  expectError(none, none, 13, {"component 'structure' has no vector 'zeta'", "zeta[...]"}, &vars);
+  const auto scalar = vc("scalar.ssd", "eta0", "eta");
+  expectError(scalar, scalar, 13, {"structure.eta0 is a scalar variable", "ssd:Connection"}, &vars);
+  const auto differ = vc("differ.ssd", "F", "eta");  // 3 against 8
+  expectError(differ, differ, 13, {"lengths differ", "structure.F has 3 elements (F.x .. F.z)"}, &vars);
+  const auto attr = vc("attr.ssd", "eta", "eta", " size=\"8\"");
+  expectError(attr, attr, 13, {"ff:VectorConnection: unknown attribute 'size'"});
+  const auto comp =
+      write("comp.ssd", vectorScenario("<ff:VectorConnection startElement=\"structure\" startConnector=\"eta\" "
+                                       "endElement=\"wing\" endConnector=\"eta\"/>"));
+  expectError(comp, comp, 13, {"vector connection structure.eta -> wing.eta: unknown component 'wing'"});
+  // Same length, different elements: F.x/y/z against eta[1..3].
+  const auto aero3 = vectorVars("input", 3, false);
+  const ComponentVariables vars3{{"structure", &structure}, {"aero", &aero3}};
+  const auto names = vc("names.ssd", "F", "eta");
+  expectError(names, names, 13, {"the elements differ", "aero has no eta.x"}, &vars3);
+  // An expanded element connected twice is reported like a scalar connection.
+  const auto twice =
+      write("twice.ssd", vectorScenario("<ff:VectorConnection startElement=\"structure\" startConnector=\"eta\" "
+                                        "endElement=\"aero\" endConnector=\"eta\"/>"
+                                        "<ff:VectorConnection startElement=\"structure\" startConnector=\"eta\" "
+                                        "endElement=\"aero\" endConnector=\"eta\"/>"));
+  const auto aero12 = vectorVars("input", 12, true);
+  const ComponentVariables vars12{{"structure", &structure}, {"aero", &aero12}};
+  expectError(twice, twice, 13, {"input aero.eta[1] is already connected"}, &vars12);
 }

@@ -23,6 +23,11 @@ inline constexpr const char* kSscNamespace = "http://ssp-standard.org/SSP1/Syste
 // The master's own annotation (type attribute of ssc:Annotation) and the namespace of its element.
 inline constexpr const char* kMasterAnnotationType = "org.flexflight.master";
 inline constexpr const char* kMasterNamespace = "http://flexflight.org/master";
+// Annotation holding <ff:VectorConnection .../> elements: connections of vector-valued variables
+// by base name, expanded element by element against the model descriptions
+// (expandVectorConnections). An annotation, so that the file stays valid SSP 1.0 (which has no
+// arrays); a tool that does not know it ignores these connections.
+inline constexpr const char* kConnectionsAnnotationType = "org.flexflight.connections";
 
 struct SourceLocation {
   std::string file;
@@ -93,6 +98,9 @@ struct Scenario {
   std::string name;
   std::vector<Component> components;  // in execution order (MasterSettings::order applied)
   std::vector<Connection> connections;
+  // <ff:VectorConnection> of the org.flexflight.connections annotation: the connectors are base
+  // names (eta, F_aero); expandVectorConnections() appends their scalar connections above.
+  std::vector<Connection> vectorConnections;
   double startTime = 0.0;
   std::optional<double> stopTime;
   SourceLocation experimentWhere;
@@ -112,6 +120,13 @@ Scenario readScenario(const std::filesystem::path& ssdFile, const ScenarioOption
 
 // Model-description variables of each component, by component name.
 using ComponentVariables = std::map<std::string, const std::vector<VariableDescription>*>;
+
+// Appends to scenario.connections, for every vector connection start.a -> end.b, the connections
+// start.a<s> -> end.b<s> for every suffix <s> ("[1]".."[N]" or ".x", ...: the variables named
+// a[...] or a.<...>), in index order. Both sides must have the same suffixes (same length);
+// otherwise Error "<file>:<line>: vector connection ...: <both sides' elements>". Idempotent:
+// clears scenario.vectorConnections.
+void expandVectorConnections(Scenario& scenario, const ComponentVariables& variables);
 
 // Checks connections, parameter bindings, declared connectors and outputs against the FMUs'
 // variables. Throws Error "<file>:<line>: <what>" naming the connection/variable at fault.
