@@ -167,6 +167,8 @@ void ResultWriter::prepare() {
     g->columns.push_back(k);
   }
   last_.assign(columns_.size(), 0.0);
+  min_.assign(columns_.size(), std::numeric_limits<double>::infinity());
+  max_.assign(columns_.size(), -std::numeric_limits<double>::infinity());
   lastStrings_.assign(columns_.size(), std::string());
   allReal_ = std::all_of(columns_.begin(), columns_.end(), [](const OutputColumn& c) { return c.type == VarType::Real; });
   hasStrings_ = std::any_of(columns_.begin(), columns_.end(), [](const OutputColumn& c) { return c.type == VarType::String; });
@@ -470,6 +472,10 @@ void ResultWriter::writeRow(System& system, Ticks t) {
     system.slave(groups_[0].slave).getReal(groups_[0].vrs, last_);  // the common case: straight into last_
   } else {
     readGroups(system);
+  }
+  for (std::size_t k = 0; k < last_.size(); ++k) {
+    min_[k] = std::min(min_[k], last_[k]);
+    max_[k] = std::max(max_[k], last_[k]);
   }
   writeRaw(t);
 }

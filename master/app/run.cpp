@@ -508,10 +508,12 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     out << "\n";
     if (csv.rows() > 0) {
       const std::size_t n = std::min<std::size_t>(columns.size(), 12);
-      out << "final values:\n";
+      out << "final values (min .. max over the rows):\n";
       for (std::size_t k = 0; k < n; ++k)
         if (columns[k].type != VarType::String)
-          out << "  " << std::left << std::setw(28) << columns[k].header << " " << std::setprecision(10) << csv.lastValues()[k] << "\n";
+          out << "  " << std::left << std::setw(28) << columns[k].header << " " << std::setw(17) << std::setprecision(10)
+              << csv.lastValues()[k] << " (" << std::setprecision(6) << csv.minValues()[k] << " .. " << csv.maxValues()[k]
+              << ")\n";
       if (n < columns.size()) out << "  ... (" << columns.size() - n << " more columns in the CSV)\n";
     }
 

@@ -131,6 +131,20 @@ TEST(MasterOscillator, ScenarioDefaultsAndOutputColumns) {
   // spring evaluation F1 = -F2, held over the step.
   for (const auto& r : t.rows) EXPECT_NEAR(1.0 * r[2] + 2.0 * r[4], 0.0, 1e-12) << r[0];
   EXPECT_NE(log.str().find("50 steps"), std::string::npos) << log.str();
+  // The summary's "(min .. max)" of each column are those of the CSV's rows.
+  for (std::size_t k = 1; k < t.header.size(); ++k) {
+    double lo = t.rows[0][k], hi = lo;
+    for (const auto& r : t.rows) lo = std::min(lo, r[k]), hi = std::max(hi, r[k]);
+    const auto at = log.str().find("\n  " + t.header[k] + " ");
+    ASSERT_NE(at, std::string::npos) << log.str();
+    const std::string line = log.str().substr(at + 1, log.str().find('\n', at + 1) - at - 1);
+    double final = NAN, shownLo = NAN, shownHi = NAN;
+    ASSERT_EQ(std::sscanf(line.c_str() + 3 + t.header[k].size(), " %lf (%lf .. %lf)", &final, &shownLo, &shownHi), 3) << line;
+    EXPECT_NEAR(final, t.rows.back()[k], 1e-9 * std::max(1.0, std::fabs(final))) << line;
+    EXPECT_NEAR(shownLo, lo, 1e-5 * std::max(1.0, std::fabs(lo))) << line;
+    EXPECT_NEAR(shownHi, hi, 1e-5 * std::max(1.0, std::fabs(hi))) << line;
+    EXPECT_LT(shownLo, shownHi) << line;
+  }
   fs::remove_all(out);
 }
 

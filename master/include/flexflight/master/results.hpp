@@ -71,6 +71,9 @@ class ResultWriter {
   void flushAfterCrash() noexcept;
   // The values of the last row (Reals; Integer/Boolean converted), same order as columns().
   const std::vector<double>& lastValues() const { return last_; }
+  // Smallest and largest value of each column over the rows this writer wrote (the summary).
+  const std::vector<double>& minValues() const { return min_; }
+  const std::vector<double>& maxValues() const { return max_; }
   const std::vector<OutputColumn>& columns() const { return columns_; }
   ResultFormat format() const { return format_; }
   std::size_t rows() const { return rows_; }  // rows written so far (some may still be in a chunk)
@@ -117,6 +120,7 @@ class ResultWriter {
   std::vector<OutputColumn> columns_;
   std::vector<Group> groups_;
   std::vector<double> last_;
+  std::vector<double> min_, max_;
   std::vector<double> reals_;  // scratch for the get calls
   std::vector<int> ints_;
   std::vector<bool> bools_;
