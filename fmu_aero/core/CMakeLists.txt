@@ -13,11 +13,22 @@ add_library(flexflight_aero_core STATIC
   src/lusgs.cpp
   src/time_integration.cpp
   src/loads.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/deformation.cpp
+  src/control_surface.cpp
+  src/mesh_quality.cpp
+  src/spline_transfer.cpp)
 target_include_directories(flexflight_aero_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(flexflight_aero_core PUBLIC cxx_std_17)
 # The modal model file and the geometry -> body mapping, shared with the structure core.
-target_link_libraries(flexflight_aero_core PUBLIC flexflight_modal flexflight_common)
+target_link_libraries(flexflight_aero_core PUBLIC flexflight_modal flexflight_common Eigen3::Eigen)
+# Mesh deformation factors its spring stiffness with CHOLMOD. Debian's libcholmod.a is not PIC,
+# so the shared libcholmod.so is linked; the aero FMU gets it (and its SuiteSparse/BLAS
+# dependencies) copied beside its .so by cmake/PackageFMU.cmake.
+if(NOT TARGET SuiteSparse::cholmod)
+  message(FATAL_ERROR "CHOLMOD (libsuitesparse-dev) not found: run scripts/install-deps.sh")
+endif()
+target_link_libraries(flexflight_aero_core PRIVATE SuiteSparse::cholmod)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(flexflight_aero_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

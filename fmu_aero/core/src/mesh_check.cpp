@@ -43,23 +43,25 @@ std::string tagList(const Mesh& m, const int* nodes, int n) {
   return s;
 }
 
+}  // namespace
+
 // Sub-tetrahedra (cell centroid, face centroid, face edge) volumes; returns the smallest.
-double cellVolumes(const Mesh& m, int c, double& total) {
+double cellVolumes(const Mesh& m, const std::vector<Vec3>& x, int c, double& total) {
   const CellTopology& t = topology(m.cell_type[c]);
   const int* cn = &m.cell_nodes[m.cell_ptr[c]];
   Vec3 ce{0, 0, 0};
   for (int k = 0; k < t.n_nodes; ++k)
-    for (int d = 0; d < 3; ++d) ce[d] += m.x[cn[k]][d] / t.n_nodes;
+    for (int d = 0; d < 3; ++d) ce[d] += x[cn[k]][d] / t.n_nodes;
   total = 0;
   double smallest = 1e300;
   for (int f = 0; f < t.n_faces; ++f) {
     const int fs = t.face_size[f];
     Vec3 cf{0, 0, 0};
     for (int k = 0; k < fs; ++k)
-      for (int d = 0; d < 3; ++d) cf[d] += m.x[cn[t.face[f][k]]][d] / fs;
+      for (int d = 0; d < 3; ++d) cf[d] += x[cn[t.face[f][k]]][d] / fs;
     for (int k = 0; k < fs; ++k) {
-      const Vec3& p = m.x[cn[t.face[f][k]]];
-      const Vec3& q = m.x[cn[t.face[f][(k + 1) % fs]]];
+      const Vec3& p = x[cn[t.face[f][k]]];
+      const Vec3& q = x[cn[t.face[f][(k + 1) % fs]]];
       const double v = dot(cross(sub(p, cf), sub(q, cf)), sub(cf, ce)) / 6.0;
       total += v;
       smallest = std::min(smallest, v);
@@ -68,11 +70,9 @@ double cellVolumes(const Mesh& m, int c, double& total) {
   return smallest;
 }
 
-}  // namespace
-
 double cellVolume(const Mesh& mesh, int c) {
   double v = 0;
-  cellVolumes(mesh, c, v);
+  cellVolumes(mesh, mesh.x, c, v);
   return v;
 }
 
@@ -136,7 +136,7 @@ void checkMesh(Mesh& m) {
   // Cell volumes and twist.
   for (int c = 0; c < m.nCells(); ++c) {
     double vol = 0;
-    const double smallest = cellVolumes(m, c, vol);
+    const double smallest = cellVolumes(m, m.x, c, vol);
     const int* cn = &m.cell_nodes[m.cell_ptr[c]];
     const int nn = m.cell_ptr[c + 1] - m.cell_ptr[c];
     if (vol <= 0)

@@ -39,6 +39,9 @@ aero_mesh(bump_3 bump.geo -setnumber h 0.05)
 aero_mesh(tube_50 tube.geo -setnumber N 50)
 aero_mesh(tube_100 tube.geo -setnumber N 100)
 aero_mesh(tube_200 tube.geo -setnumber N 200)
+aero_mesh(plate plate.geo)
+aero_mesh(plate_coarse plate.geo -setnumber h 0.1)
+aero_mesh(blayer blayer.geo)
 add_custom_command(OUTPUT ${AERO_MESH_DIR}/pyramids_bin.msh
   COMMAND ${GMSH_EXECUTABLE} ${AERO_GEO_DIR}/pyramids.msh -save -bin -format msh41
           -o ${AERO_MESH_DIR}/pyramids_bin.msh > ${AERO_MESH_DIR}/pyramids_bin.log
@@ -57,7 +60,11 @@ add_executable(aero_flow_tests
   test_rest.cpp)
 add_executable(aero_ale_tests
   test_ale.cpp)
-foreach(t aero_unit_tests aero_flow_tests aero_ale_tests)
+# Mesh deformation, control surfaces, mesh quality, spline transfer (issue 9).
+add_executable(aero_motion_tests
+  test_deformation.cpp
+  test_spline_transfer.cpp)
+foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_motion_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}")

@@ -61,5 +61,9 @@ void checkMesh(Mesh& mesh);
 
 /// Signed volume of a cell by its face decomposition (positive for Gmsh ordering).
 double cellVolume(const Mesh& mesh, int c);
+/// Volume of cell c at node positions x (any positions of the mesh's nodes) by the same face
+/// decomposition into sub-tetrahedra (cell centroid, face centroid, face edge); returns the
+/// smallest sub-tetrahedron volume and sets `total`. A cell is valid if the smallest is positive.
+double cellVolumes(const Mesh& mesh, const std::vector<Vec3>& x, int c, double& total);
 
 }  // namespace flexflight::aero

@@ -1,0 +1,165 @@
+// Cell validity (sub-tetrahedron volumes) and dihedral angles at given node positions.
+#include "flexflight/aero/mesh_quality.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "flexflight/aero/topology.hpp"
+#include "flexflight/errors.hpp"
+
+namespace flexflight::aero {
+
+namespace {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// For each local edge of a cell shape: the two faces that contain it and the direction in
+// which the first traverses it (+1: edge[e][0] -> edge[e][1]).
+struct EdgeFaces {
+  int face[12][2];
+  int sign0[12];
+};
+
+EdgeFaces edgeFaces(const CellTopology& t) {
+  EdgeFaces ef{};
+  int count[12] = {};
+  for (int f = 0; f < t.n_faces; ++f)
+    for (int k = 0; k < t.face_size[f]; ++k) {
+      const int e = t.face_edge[f][k];
+      if (count[e] == 0) ef.sign0[e] = t.face_edge_sign[f][k];
+      ef.face[e][count[e]++] = f;
+    }
+  return ef;
+}
+
+const EdgeFaces& edgeFaces(CellType type) {
+  static const EdgeFaces tet = edgeFaces(topology(CellType::Tet));
+  static const EdgeFaces pyr = edgeFaces(topology(CellType::Pyramid));
+  static const EdgeFaces pri = edgeFaces(topology(CellType::Prism));
+  static const EdgeFaces hex = edgeFaces(topology(CellType::Hex));
+  switch (type) {
+    case CellType::Tet: return tet;
+    case CellType::Pyramid: return pyr;
+    case CellType::Prism: return pri;
+    case CellType::Hex: return hex;
+  }
+  return tet;
+}
+
+// Outward (area) normal of face f of a cell: triangle cross product, quad by its diagonals.
+Vec3 faceNormal(const CellTopology& t, const int* cn, const std::vector<Vec3>& x, int f) {
+  const int* fv = t.face[f];
+  if (t.face_size[f] == 3) return cross(sub(x[cn[fv[1]]], x[cn[fv[0]]]), sub(x[cn[fv[2]]], x[cn[fv[0]]]));
+  return cross(sub(x[cn[fv[2]]], x[cn[fv[0]]]), sub(x[cn[fv[3]]], x[cn[fv[1]]]));
+}
+
+double tetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return dot(cross(sub(b, a), sub(c, a)), sub(d, a)) / 6.0;
+}
+}  // namespace
+
+void cellDihedralRange(const Mesh& mesh, const std::vector<Vec3>& x, int c, double& lo, double& hi) {
+  const CellTopology& t = topology(mesh.cell_type[c]);
+  const EdgeFaces& ef = edgeFaces(mesh.cell_type[c]);
+  const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
+  Vec3 n[6];
+  for (int f = 0; f < t.n_faces; ++f) n[f] = faceNormal(t, cn, x, f);
+  lo = 1e300;
+  hi = -1e300;
+  for (int e = 0; e < t.n_edges; ++e) {
+    const Vec3& n1 = n[ef.face[e][0]];
+    const Vec3& n2 = n[ef.face[e][1]];
+    Vec3 te = sub(x[cn[t.edge[e][1]]], x[cn[t.edge[e][0]]]);
+    const double len = std::sqrt(dot(te, te));
+    // Angle from n1 to n2 about the edge as face 1 traverses it: positive for a convex edge;
+    // the interior angle is pi minus it (above pi for a folded, concave edge).
+    const double s = ef.sign0[e] * dot(cross(n1, n2), te) / (len > 0 ? len : 1.0);
+    const double a = 3.14159265358979323846 - std::atan2(s, dot(n1, n2));
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+}
+
+std::string describeCell(const Mesh& mesh, const std::vector<Vec3>& x, int c) {
+  Vec3 ce{0, 0, 0};
+  const int nn = mesh.cell_ptr[c + 1] - mesh.cell_ptr[c];
+  for (int k = mesh.cell_ptr[c]; k < mesh.cell_ptr[c + 1]; ++k)
+    for (int d = 0; d < 3; ++d) ce[d] += x[mesh.cell_nodes[k]][d] / nn;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s element %lld at (%.6g, %.6g, %.6g)", cellTypeName(mesh.cell_type[c]),
+                static_cast<long long>(mesh.cell_tag[c]), ce[0], ce[1], ce[2]);
+  return buf;
+}
+
+MeshQuality meshQuality(const Mesh& mesh, const std::vector<Vec3>& x) {
+  if (static_cast<int>(x.size()) != mesh.nNodes())
+    throw ConfigurationError("mesh quality: " + std::to_string(x.size()) + " node positions for a mesh of " +
+                             std::to_string(mesh.nNodes()) + " nodes");
+  MeshQuality q;
+  q.min_volume = q.min_subvolume = q.min_dihedral = 1e300;
+  q.max_dihedral = -1e300;
+  for (int c = 0; c < mesh.nCells(); ++c) {
+    double vol = 0, smallest = 0;
+    if (mesh.cell_type[c] == CellType::Tet) {
+      // The sub-tetrahedra of a tetrahedron are twelfths of it: its volume decides.
+      const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
+      vol = tetVolume(x[cn[0]], x[cn[1]], x[cn[2]], x[cn[3]]);
+      smallest = vol / 12.0;
+    } else {
+      smallest = cellVolumes(mesh, x, c, vol);
+    }
+    if (smallest <= 0) ++q.invalid_cells;
+    if (vol < q.min_volume) {
+      q.min_volume = vol;
+      q.min_volume_cell = c;
+    }
+    if (smallest < q.min_subvolume) {
+      q.min_subvolume = smallest;
+      q.min_subvolume_cell = c;
+    }
+    double lo = 0, hi = 0;
+    cellDihedralRange(mesh, x, c, lo, hi);
+    if (hi > q.max_dihedral) {
+      q.max_dihedral = hi;
+      q.max_dihedral_cell = c;
+    }
+    if (lo < q.min_dihedral) {
+      q.min_dihedral = lo;
+      q.min_dihedral_cell = c;
+    }
+  }
+  return q;
+}
+
+MeshQuality checkMeshQuality(const Mesh& mesh, const std::vector<Vec3>& x, const QualityBounds& b) {
+  const MeshQuality q = meshQuality(mesh, x);
+  char buf[200];
+  if (q.invalid_cells > 0) {
+    std::snprintf(buf, sizeof buf,
+                  " is inverted or folded (volume %.6g m^3, smallest sub-tetrahedron %.6g m^3); %d cell(s) invalid",
+                  q.min_volume, q.min_subvolume, q.invalid_cells);
+    throw StepFailure(mesh.source + ": deformed mesh: " + describeCell(mesh, x, q.min_subvolume_cell) + buf);
+  }
+  if (q.max_dihedral > b.max_dihedral) {
+    std::snprintf(buf, sizeof buf, " has a dihedral angle of %.4g deg, above the bound %.4g deg", q.max_dihedral * kDeg,
+                  b.max_dihedral * kDeg);
+    throw StepFailure(mesh.source + ": deformed mesh: " + describeCell(mesh, x, q.max_dihedral_cell) + buf);
+  }
+  if (q.min_dihedral < b.min_dihedral) {
+    std::snprintf(buf, sizeof buf, " has a dihedral angle of %.4g deg, below the bound %.4g deg", q.min_dihedral * kDeg,
+                  b.min_dihedral * kDeg);
+    throw StepFailure(mesh.source + ": deformed mesh: " + describeCell(mesh, x, q.min_dihedral_cell) + buf);
+  }
+  return q;
+}
+
+}  // namespace flexflight::aero
