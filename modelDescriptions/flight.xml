@@ -75,8 +75,8 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="dof_mode" valueReference="11" causality="parameter" variability="fixed" description="0 free (6-DOF), 1 longitudinal (x, z, pitch), 2 pitch_only (about body y, centre of mass fixed), 3 forced_pitch (theta = alpha0 + alpha_m sin(omega_f t)), 4 hinge (3 rotations about fixed O_b), 5 clamped (no rigid motion)">
-      <Integer min="0" max="5" start="0"/>
+    <ScalarVariable name="dof_mode" valueReference="11" causality="parameter" variability="fixed" description="0 free (6-DOF), 1 longitudinal (x, z, pitch), 2 pitch_only (about body y, centre of mass fixed), 3 forced_pitch (theta = alpha0 + alpha_m sin(omega_f t)), 4 hinge (revolute joint: rotation about hinge_axis through fixed O_b), 5 clamped (no rigid motion), 6 ball (ball joint: 3 rotations about fixed O_b)">
+      <Integer min="0" max="6" start="0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="init.x" valueReference="12" causality="parameter" variability="fixed" description="initial position of O_b in G, x (north/forward)">
@@ -425,6 +425,18 @@
     <!-- index 98 -->
     <ScalarVariable name="control.delta_r" valueReference="98" causality="output" variability="continuous" description="pass-through of the input delta_r (for the aero FMU)">
       <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="hinge_axis.x" valueReference="99" causality="parameter" variability="fixed" description="dof_mode 4 (hinge): joint axis through O_b, body x component (any nonzero length; init.p/q/r must be along it)">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="hinge_axis.y" valueReference="100" causality="parameter" variability="fixed" description="dof_mode 4 (hinge): joint axis through O_b, body y component (any nonzero length; init.p/q/r must be along it)">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="hinge_axis.z" valueReference="101" causality="parameter" variability="fixed" description="dof_mode 4 (hinge): joint axis through O_b, body z component (any nonzero length; init.p/q/r must be along it)">
+      <Real start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

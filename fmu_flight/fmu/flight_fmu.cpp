@@ -22,6 +22,7 @@ class FlightModel final : public ff::Model {
     for (int i = 0; i < 6; ++i) bind(inertia[i], &I_[i]);
     bind3(vr::r_cg_x, vr::r_cg_y, vr::r_cg_z, r_cg_);
     bind(vr::dof_mode, &dof_mode_);
+    bind3(vr::hinge_axis_x, vr::hinge_axis_y, vr::hinge_axis_z, hinge_axis_);
     bind3(vr::init_x, vr::init_y, vr::init_z, R0_);
     bind(vr::init_phi, &phi0_);
     bind(vr::init_theta, &theta0_);
@@ -150,6 +151,7 @@ class FlightModel final : public ff::Model {
     p.inertia = fl::inertiaTensor(I_[0], I_[1], I_[2], I_[3], I_[4], I_[5]);
     p.r_cg = vec(r_cg_);
     p.dof_mode = static_cast<fl::DofMode>(dof_mode_);
+    p.hinge_axis = vec(hinge_axis_);
     p.R0 = vec(R0_);
     p.phi0 = phi0_;
     p.theta0 = theta0_;
@@ -218,6 +220,7 @@ class FlightModel final : public ff::Model {
   // Parameters (start values are set by the framework from the XML).
   double mass_ = 0, I_[6] = {}, r_cg_[3] = {};
   int dof_mode_ = 0;
+  double hinge_axis_[3] = {};
   double R0_[3] = {}, phi0_ = 0, theta0_ = 0, psi0_ = 0, V0_[3] = {}, omega0_[3] = {};
   double alpha0_ = 0, alpha_m_ = 0, omega_f_ = 0;
   bool gravity_ = true;

@@ -47,8 +47,9 @@ for ax in ("xy", "xz", "yz"):
 for c in "xyz":
     par(f"r_cg.{c}", "0", "m", f"centre of mass relative to O_b, body {c} (e.g. L/2 for a bar hinged at O_b)")
 par("dof_mode", "0", None, "0 free (6-DOF), 1 longitudinal (x, z, pitch), 2 pitch_only (about body y, centre of "
-    "mass fixed), 3 forced_pitch (theta = alpha0 + alpha_m sin(omega_f t)), 4 hinge (3 rotations about fixed O_b), "
-    "5 clamped (no rigid motion)", typ="Integer", extra='min="0" max="5"')
+    "mass fixed), 3 forced_pitch (theta = alpha0 + alpha_m sin(omega_f t)), 4 hinge (revolute joint: rotation "
+    "about hinge_axis through fixed O_b), 5 clamped (no rigid motion), 6 ball (ball joint: 3 rotations about fixed O_b)",
+    typ="Integer", extra='min="0" max="6"')
 par("init.x", "0", "m", "initial position of O_b in G, x (north/forward)")
 par("init.y", "0", "m", "initial position of O_b in G, y (east/right)")
 par("init.z", "-1000", "m", "initial position of O_b in G, z (down: altitude = -z)")
@@ -126,6 +127,10 @@ for c in "xyz":
     out(f"R_cg.{c}", "m", f"centre of mass in G, {c}")
 for n in ("delta_e", "delta_a", "delta_r"):
     out(f"control.{n}", "rad", f"pass-through of the input {n} (for the aero FMU)", deps=[n])
+# Appended after the first release's variables so that their value references stay the same.
+for c, start in (("x", "0"), ("y", "1"), ("z", "0")):
+    par(f"hinge_axis.{c}", start, None, f"dof_mode 4 (hinge): joint axis through O_b, body {c} component "
+        "(any nonzero length; init.p/q/r must be along it)")
 
 
 def main(path):

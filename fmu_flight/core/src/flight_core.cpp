@@ -14,6 +14,7 @@ const char* dofModeName(DofMode m) {
     case DofMode::forced_pitch: return "forced_pitch";
     case DofMode::hinge: return "hinge";
     case DofMode::clamped: return "clamped";
+    case DofMode::ball: return "ball";
   }
   return "?";
 }
@@ -68,7 +69,7 @@ FlightCore::FlightCore(const FlightParameters& params, double t0) : p_(params), 
     for (int k = 0; k < 3; ++k) requireFinite(jnames[i][k], p_.inertia(i, k));
   const int mode = static_cast<int>(p_.dof_mode);
   if (mode < 0 || mode >= kNumDofModes)
-    bad("dof_mode", mode, "must be 0 free, 1 longitudinal, 2 pitch_only, 3 forced_pitch, 4 hinge or 5 clamped");
+    bad("dof_mode", mode, "must be 0 free, 1 longitudinal, 2 pitch_only, 3 forced_pitch, 4 hinge, 5 clamped or 6 ball");
   const char* rn[3] = {"r_cg.x", "r_cg.y", "r_cg.z"};
   for (int i = 0; i < 3; ++i) requireFinite(rn[i], p_.r_cg[i]);
   const char* r0n[3] = {"init.x", "init.y", "init.z"};
@@ -86,6 +87,8 @@ FlightCore::FlightCore(const FlightParameters& params, double t0) : p_(params), 
   requireFinite("alpha_m", p_.alpha_m);
   requireFinite("omega_f", p_.omega_f);
   requireFinite("g", p_.g);
+  const char* an[3] = {"hinge_axis.x", "hinge_axis.y", "hinge_axis.z"};
+  for (int i = 0; i < 3; ++i) requireFinite(an[i], p_.hinge_axis[i]);
   if (p_.integrator.kind != IntegratorKind::rk4 && p_.integrator.kind != IntegratorKind::adaptive)
     bad("integrator", static_cast<int>(p_.integrator.kind), "must be 0 (rk4) or 1 (adaptive)");
   if (p_.integrator.n_substeps < 1) bad("n_substeps", p_.integrator.n_substeps, "must be >= 1");
@@ -124,6 +127,23 @@ FlightCore::FlightCore(const FlightParameters& params, double t0) : p_(params), 
     requireZero("init.p", p_.omega0.x());
     requireZero("init.q", p_.omega0.y());
     requireZero("init.r", p_.omega0.z());
+  } else if (p_.dof_mode == DofMode::hinge) {
+    const double n = p_.hinge_axis.norm();
+    if (!(n > 0.0))
+      throw std::invalid_argument("parameters 'hinge_axis.x/y/z' = (0, 0, 0): dof_mode 4 (hinge) needs a nonzero axis");
+    axis_ = p_.hinge_axis / n;
+    // A revolute joint admits only omega along its axis; a rate given as axis * rate may carry
+    // rounding, so accept 1e-12 relative and project.
+    const Vec3 off = p_.omega0 - axis_ * axis_.dot(p_.omega0);
+    if (off.norm() > 1e-12 * p_.omega0.norm()) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "parameters 'init.p', 'init.q', 'init.r' = (" << p_.omega0.x() << ", " << p_.omega0.y() << ", "
+        << p_.omega0.z() << ") must be along hinge_axis (" << axis_.x() << ", " << axis_.y() << ", " << axis_.z()
+        << ") in dof_mode 4 (hinge): the joint allows rotation about its axis only";
+      throw std::invalid_argument(s.str());
+    }
+    p_.omega0 = axis_ * axis_.dot(p_.omega0);
   }
 
   // --- constant mass data ---
@@ -142,8 +162,8 @@ FlightCore::FlightCore(const FlightParameters& params, double t0) : p_(params), 
   quat0_ = quatFromEuler321(p_.psi0, p_.theta0, p_.phi0);
   const Mat3 C0 = dcmBodyToInertial(quat0_);
   if (p_.dof_mode == DofMode::pitch_only) r_pivot_ = p_.r_cg;
-  if (p_.dof_mode == DofMode::pitch_only || p_.dof_mode == DofMode::hinge) {
-    J_pivot_ = p_.dof_mode == DofMode::hinge ? J : J_cg;  // pivot at O_b or at the centre of mass
+  if (pivoted()) {
+    J_pivot_ = p_.dof_mode == DofMode::pitch_only ? J_cg : J;  // pivot at the centre of mass or at O_b
     J_pivot_llt_.compute(J_pivot_);
     R_pivot0_ = p_.R0 + C0 * r_pivot_;
     V_pivot_ = C0 * (p_.V0 + p_.omega0.cross(r_pivot_));
@@ -191,7 +211,7 @@ void FlightCore::project(double t, double* y) const {
   Quat q = quatOf(y);
   q /= q.norm();
   for (int i = 0; i < 4; ++i) y[kQ + i] = q[i];
-  if (p_.dof_mode == DofMode::pitch_only || p_.dof_mode == DofMode::hinge) {
+  if (pivoted()) {
     // O_b follows the pivot rigidly: R_c = R_P(t) - C_gb r_P, V_c = C_bg V_P - omega x r_P.
     const Mat3 C = dcmBodyToInertial(q);
     const Vec3 omega = vec(y, kW);
@@ -219,14 +239,16 @@ void FlightCore::accelerations(double t, const double* y, const Loads& L, Vec3& 
   const Vec3 omega = vec(y, kW);
   const Vec3 F = L.F_aero + L.F_el + p_.mass * g_b;  // at O_b, body axes
   const Vec3 M = L.M_aero + L.M_el + s_.cross(g_b);  // about O_b
-  if (p_.dof_mode == DofMode::pitch_only || p_.dof_mode == DofMode::hinge) {
+  if (pivoted()) {
     // Euler's equation about the pivot P (zero acceleration): J_P omega_dot + omega x J_P omega = M_P.
     const Vec3 M_P = M - r_pivot_.cross(F);
     const Vec3 rhs_P = M_P - omega.cross(J_pivot_ * omega);
-    if (p_.dof_mode == DofMode::hinge) {
+    if (p_.dof_mode == DofMode::ball) {
       omega_dot = J_pivot_llt_.solve(rhs_P);
     } else {
-      omega_dot = Vec3(0.0, rhs_P.y() / J_pivot_(1, 1), 0.0);
+      // Revolute joint about the unit axis a (hinge: hinge_axis, pitch_only: body y), omega = a
+      // theta_dot: (a^T J_P a) theta_ddot = a . rhs_P; the joint carries the rest of rhs_P.
+      omega_dot = axis_ * (axis_.dot(rhs_P) / axis_.dot(J_pivot_ * axis_));
     }
     const Vec3 W = C.transpose() * V_pivot_;  // pivot velocity, body axes
     V_dot = -omega.cross(W) - omega_dot.cross(r_pivot_);
@@ -259,9 +281,8 @@ void FlightCore::rhs(double t, const double* y, double* ydot) const {
   accelerations(t, y, L, V_dot, omega_dot);
   const Quat q = quatOf(y);
   const Vec3 omega = vec(y, kW);
-  const bool pivoted = p_.dof_mode == DofMode::pitch_only || p_.dof_mode == DofMode::hinge;
   // Pivoted modes: R_c and V_c are algebraic (set by project()), held during a sub-step.
-  if (pivoted) {
+  if (pivoted()) {
     put(ydot, kR, Vec3::Zero());
     put(ydot, kV, Vec3::Zero());
   } else {

@@ -130,6 +130,7 @@ class Flight {
 struct Rig {
   double mass = 3.0, I[6] = {1.2, 2.1, 2.6, 0.05, 0.1, -0.02}, r_cg[3] = {0.3, -0.1, 0.2};
   double R0[3] = {0.0, 0.0, -1500.0}, euler0[3] = {0.1, 0.2, 0.3}, V0[3] = {120.0, 2.0, -4.0}, w0[3] = {0.5, -0.3, 0.8};
+  double hinge_axis[3] = {0.0, 1.0, 0.0};
   int dof_mode = 0, integrator = 0, n_substeps = 7;
 
   void apply(Flight& f) const {
@@ -152,6 +153,9 @@ struct Rig {
     f.setReal(vr::init_q, w0[1]);
     f.setReal(vr::init_r, w0[2]);
     f.setInt(vr::dof_mode, dof_mode);
+    f.setReal(vr::hinge_axis_x, hinge_axis[0]);
+    f.setReal(vr::hinge_axis_y, hinge_axis[1]);
+    f.setReal(vr::hinge_axis_z, hinge_axis[2]);
     f.setInt(vr::integrator, integrator);
     f.setInt(vr::n_substeps, n_substeps);
   }
@@ -167,6 +171,7 @@ struct Rig {
     p.V0 = fl::Vec3(V0[0], V0[1], V0[2]);
     p.omega0 = fl::Vec3(w0[0], w0[1], w0[2]);
     p.dof_mode = static_cast<fl::DofMode>(dof_mode);
+    p.hinge_axis = fl::Vec3(hinge_axis[0], hinge_axis[1], hinge_axis[2]);
     p.integrator.kind = static_cast<fl::IntegratorKind>(integrator);
     p.integrator.n_substeps = n_substeps;
     p.g = 9.80665;  // the XML start value
@@ -225,7 +230,9 @@ class FlightFmuVsCore : public ::testing::TestWithParam<int> {};
 TEST_P(FlightFmuVsCore, OutputsEqualTheCoreRunDirectlyBitwise) {
   Rig s;
   s.integrator = GetParam() % 2;
-  s.dof_mode = GetParam() / 2 == 0 ? 0 : 4;  // free and hinge
+  const int modes[3] = {0, 6, 4};  // free, ball joint, revolute hinge
+  s.dof_mode = modes[GetParam() / 2];
+  if (s.dof_mode == 4) std::copy(s.w0, s.w0 + 3, s.hinge_axis);  // the hinge turns about the initial rate
   Flight f;
   ASSERT_NE(f.c, nullptr);
   s.apply(f);
@@ -250,10 +257,11 @@ TEST_P(FlightFmuVsCore, OutputsEqualTheCoreRunDirectlyBitwise) {
 }
 
 std::string modeName(const ::testing::TestParamInfo<int>& info) {
-  static const char* const names[] = {"free_rk4", "free_adaptive", "hinge_rk4", "hinge_adaptive"};
+  static const char* const names[] = {"free_rk4",      "free_adaptive", "ball_rk4",
+                                      "ball_adaptive", "hinge_rk4",     "hinge_adaptive"};
   return names[info.param];
 }
-INSTANTIATE_TEST_SUITE_P(Modes, FlightFmuVsCore, ::testing::Values(0, 1, 2, 3), modeName);
+INSTANTIATE_TEST_SUITE_P(Modes, FlightFmuVsCore, ::testing::Values(0, 1, 2, 3, 4, 5), modeName);
 
 TEST(FlightFmu, InputDerivativesAreUsedWithinTheStep) {
   // F_aero.x(tau) = F + dF (tau - t): the FMU must match the core fed the same linear law.
@@ -359,7 +367,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, FlightFmuState, ::testing::Values(0, 1),
 
 TEST(FlightFmu, TwoInstancesOnTwoThreadsAreIndependent) {
   auto run = [](const Rig& s, std::vector<double>* result) {
-    Flight f(s.dof_mode == 0 ? "free" : "hinge");
+    Flight f(s.dof_mode == 0 ? "free" : "ball");
     s.apply(f);
     if (f.enter() != fmi2OK) return;
     double t = 0.0;
@@ -370,7 +378,7 @@ TEST(FlightFmu, TwoInstancesOnTwoThreadsAreIndependent) {
     *result = f.outputs();
   };
   Rig a, b;
-  b.dof_mode = 4;
+  b.dof_mode = 6;
   b.integrator = 1;
   std::vector<double> ref_a, ref_b, thr_a, thr_b, thr_a2;
   run(a, &ref_a);
@@ -383,7 +391,7 @@ TEST(FlightFmu, TwoInstancesOnTwoThreadsAreIndependent) {
   ASSERT_FALSE(ref_a.empty());
   ASSERT_FALSE(ref_b.empty());
   expectSameBits(thr_a, ref_a, "thread running the free body");
-  expectSameBits(thr_b, ref_b, "thread running the hinge");
+  expectSameBits(thr_b, ref_b, "thread running the ball joint");
   {
     std::thread t1(run, a, &thr_a), t2(run, a, &thr_a2);
     t1.join();

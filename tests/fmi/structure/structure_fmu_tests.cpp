@@ -336,9 +336,11 @@ TEST(StructureFmu, OneWayCouplingReproducesTheMonolithicPendulum) {
     }
     std::copy(u1, u1 + 7, u0);
   }
-  std::cout << "one-way coupling: max eta " << maxEta << ", max error " << maxErr << "\n";
+  std::cout << "one-way coupling: max eta " << maxEta << ", max error " << maxErr << " (" << maxErr / maxEta
+            << " of max eta)\n";
   EXPECT_GT(maxEta, 1e-4);
-  EXPECT_LT(maxErr, 1e-5 * maxEta) << "max |eta| " << maxEta;
+  // docs/theory.md: 5.3e-7 of max |eta| (the linear interpolation of the rigid inputs within a step).
+  EXPECT_LT(maxErr, 3e-6 * maxEta) << "max |eta| " << maxEta;
 }
 
 TEST(StructureFmu, ImportedModesWithoutMassesNeedCouplingOff) {

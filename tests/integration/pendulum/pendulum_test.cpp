@@ -111,7 +111,10 @@ TEST(PendulumMaster, FlightInertiaEqualsTheStructureIntegrals) {
   EXPECT_EQ(I.J0(0, 1), 0.0);
   EXPECT_EQ(I.J0(0, 2), 0.0);
   EXPECT_EQ(I.J0(1, 2), 0.0);
-  EXPECT_EQ(p.at("dof_mode"), "4");
+  EXPECT_EQ(p.at("dof_mode"), "4");  // revolute hinge about body y, the oracle's hinge axis
+  EXPECT_EQ(std::stod(p.at("hinge_axis.x")), 0.0);
+  EXPECT_EQ(std::stod(p.at("hinge_axis.y")), 1.0);
+  EXPECT_EQ(std::stod(p.at("hinge_axis.z")), 0.0);
   EXPECT_EQ(std::stod(p.at("g")), 9.81);
   EXPECT_EQ(std::stoi(parametersOf(sc, "structure").at("n_modes")), kModes);
 }

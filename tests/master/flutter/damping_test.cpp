@@ -52,7 +52,11 @@ const Mode& nearest(const std::vector<Mode>& fit, const TrueMode& m) {
   return fit[best];
 }
 
-void expectMode(const Mode& fit, const TrueMode& m, double zetaRel = 0.02, double freqRel = 0.005) {
+// Requirements: zeta within 2 %, frequency within 0.5 %. Each case asserts a bound near what it
+// achieves (docs/flutter.md's table; about 5-10x the measured error, never looser than required).
+void expectMode(const Mode& fit, const TrueMode& m, double zetaRel, double freqRel) {
+  ASSERT_LE(zetaRel, 0.02);
+  ASSERT_LE(freqRel, 0.005);
   std::cout << "  zeta " << m.zeta << " f " << m.fHz << " Hz: zeta error " << (fit.zeta - m.zeta) / std::abs(m.zeta) * 100
             << " %, omega_n error " << (fit.omegaN - m.omegaN()) / m.omegaN() * 100 << " %\n";
   EXPECT_NEAR(fit.zeta, m.zeta, zetaRel * std::abs(m.zeta)) << "f = " << m.fHz << " Hz";
@@ -67,7 +71,7 @@ TEST(MatrixPencil, SingleDampedModeWithNoise) {
   o.modes = 1;
   const auto fit = matrixPencil(y, 0.01, o);
   ASSERT_EQ(fit.size(), 1u);
-  expectMode(fit[0], m);
+  expectMode(fit[0], m, 1e-2, 1e-3);  // -0.20 %, 0.014 %
 }
 
 TEST(MatrixPencil, NoiseFreeIsExact) {
@@ -85,7 +89,7 @@ TEST(MatrixPencil, GrowingModeNegativeDamping) {
   o.modes = 1;
   const auto fit = matrixPencil(y, 0.01, o);
   ASSERT_EQ(fit.size(), 1u);
-  expectMode(fit[0], m);
+  expectMode(fit[0], m, 1e-3, 2e-5);  // 0.010 %, 0.0003 %
   EXPECT_GT(fit[0].sigma, 0.0);
 }
 
@@ -96,8 +100,8 @@ TEST(MatrixPencil, TwoModesWithNoise) {
   o.modes = 2;
   const auto fit = matrixPencil(y, 0.01, o);
   ASSERT_EQ(fit.size(), 2u);
-  expectMode(nearest(fit, m1), m1);
-  expectMode(nearest(fit, m2), m2);
+  expectMode(nearest(fit, m1), m1, 1.5e-2, 2e-4);  // -0.24 %, 0.002 %
+  expectMode(nearest(fit, m2), m2, 2e-2, 2e-3);    // 0.32 %, 0.021 %
   EXPECT_NEAR(fit[0].omegaN, m1.omegaN(), 0.01 * m1.omegaN()) << "strongest first";
 }
 
@@ -109,16 +113,16 @@ TEST(MatrixPencil, TwoModesOneUnstableLeastDampedSelected) {
   const auto fit = matrixPencil(y, 0.01, o);
   ASSERT_EQ(fit.size(), 2u);
   const Mode& sel = fit[selectMode(fit, parseModeSelection("least-damped"))];
-  expectMode(sel, unstable);
-  expectMode(fit[selectMode(fit, parseModeSelection("nearest:7"))], stable);
+  expectMode(sel, unstable, 1.5e-3, 1.5e-5);                                              // -0.018 %, 0.0002 %
+  expectMode(fit[selectMode(fit, parseModeSelection("nearest:7"))], stable, 1e-3, 5e-4);  // -0.010 %, 0.006 %
 }
 
 TEST(MatrixPencil, AutomaticOrderOnCleanTwoModeSignal) {
   const TrueMode m1{0.01, 0.8, 1.0, 0.0}, m2{0.06, 2.9, 0.4, 2.0};
   const auto fit = matrixPencil(signal({m1, m2}, 0.01, 1000, 0.0), 0.01);
   ASSERT_EQ(fit.size(), 2u);
-  expectMode(nearest(fit, m1), m1, 1e-6, 1e-8);
-  expectMode(nearest(fit, m2), m2, 1e-6, 1e-8);
+  expectMode(nearest(fit, m1), m1, 2e-12, 1e-14);  // 2e-13, 2e-16 (relative)
+  expectMode(nearest(fit, m2), m2, 2e-12, 1e-14);
 }
 
 // A strong, fast, heavily damped transient at the start (an impulsive excitation's response of
@@ -131,7 +135,7 @@ TEST(MatrixPencil, SkipsShortTransient) {
   o.skipFraction = 0.1;
   const auto fit = matrixPencil(y, 0.005, o);
   ASSERT_EQ(fit.size(), 1u);
-  expectMode(fit[0], m);
+  expectMode(fit[0], m, 5e-3, 3e-4);  // 0.055 %, 0.003 %
   o.skipFraction = 0.0;  // without skipping, one mode cannot describe the record
   const auto bad = matrixPencil(y, 0.005, o);
   EXPECT_GT(std::abs(bad[0].zeta - m.zeta), 0.02 * m.zeta);
@@ -145,8 +149,8 @@ TEST(MatrixPencil, SeveralChannelsShareThePoles) {
   o.modes = 2;
   const auto fit = matrixPencil({ya, yb}, 0.01, o);
   ASSERT_EQ(fit.size(), 2u);
-  expectMode(nearest(fit, a1), a1);
-  expectMode(nearest(fit, a2), a2);
+  expectMode(nearest(fit, a1), a1, 1e-2, 1e-3);  // 0.11 %, 0.012 %
+  expectMode(nearest(fit, a2), a2, 2e-2, 2e-3);  // 0.39 %, 0.031 %
 }
 
 TEST(MatrixPencil, DecimatesLongRecords) {
@@ -156,7 +160,7 @@ TEST(MatrixPencil, DecimatesLongRecords) {
   o.maxSamples = 500;  // 20000 samples -> every 40th
   const auto fit = matrixPencil(signal({m}, 0.001, 20000, 0.01), 0.001, o);
   ASSERT_EQ(fit.size(), 1u);
-  expectMode(fit[0], m);
+  expectMode(fit[0], m, 2e-2, 1e-3);  // 0.89 %, 0.016 %
 }
 
 TEST(MatrixPencil, RejectsTooShortRecordAndBadInput) {
@@ -170,10 +174,14 @@ TEST(MatrixPencil, RejectsTooShortRecordAndBadInput) {
 }
 
 TEST(LogDecrement, SingleModeDampedAndGrowingWithNoise) {
+  // -1.39 %, 0.038 % and 0.012 %, 0.0001 %.
+  const double zetaRel[2] = {2e-2, 1e-3}, freqRel[2] = {2e-3, 1e-5};
+  int k = 0;
   for (const TrueMode m : {TrueMode{0.03, 2.0, 1.0, 0.4}, TrueMode{-0.015, 1.3, 1.0, -0.7}}) {
     const auto r = logDecrement(signal({m}, 0.005, 3000, 0.01), 0.005, 0.05);
     EXPECT_GE(r.extrema, 20);
-    expectMode(r.mode, m);
+    expectMode(r.mode, m, zetaRel[k], freqRel[k]);
+    ++k;
   }
 }
 

@@ -100,10 +100,13 @@ TEST(FlutterDriver, TimeDomainDampingMatchesEigenvalues) {
     ASSERT_TRUE(p.ok) << p.error;
     const auto lambda = s.critical(V);
     const double zeta = -lambda.real() / std::abs(lambda);
-    EXPECT_NEAR(p.mode.zeta, zeta, 1e-5 + 1e-3 * std::abs(zeta)) << "V = " << V;
-    EXPECT_NEAR(p.mode.omegaN, std::abs(lambda), 1e-4 * std::abs(lambda)) << "V = " << V;
-    std::cout << "V = " << V << ": zeta fit " << p.mode.zeta << ", eigenvalue " << zeta << "; omega_n fit "
-              << p.mode.omegaN << ", eigenvalue " << std::abs(lambda) << "\n";
+    std::cout << "V = " << V << ": zeta fit " << p.mode.zeta << ", eigenvalue " << zeta << " (difference "
+              << p.mode.zeta - zeta << "); omega_n fit " << p.mode.omegaN << ", eigenvalue " << std::abs(lambda)
+              << " (relative difference " << p.mode.omegaN / std::abs(lambda) - 1 << ")\n";
+    // docs/validation.md: zeta to 4.3e-13, omega_n to 2.4e-12 relative (noise-free linear response,
+    // fitted by the matrix pencil).
+    EXPECT_NEAR(p.mode.zeta, zeta, 5e-12) << "V = " << V;
+    EXPECT_NEAR(p.mode.omegaN, std::abs(lambda), 3e-11 * std::abs(lambda)) << "V = " << V;
   }
 }
 
@@ -118,10 +121,15 @@ TEST(FlutterDriver, FindsTypicalSectionFlutterSpeedWithinHalfAPercent) {
             << (r.V - VF) / VF * 100 << " %), omega_F/omega_alpha = " << r.frequencyRatio << " (reference "
             << omegaF / s.omegaAlpha << "), " << r.points.size() << " runs\n";
   EXPECT_NEAR(r.V, VF, 0.005 * VF);
-  EXPECT_NEAR(r.V, VF, 1e-3 * VF) << "tolerance 1e-4 should give much better than the required 0.5 %";
+  std::cout << "driver: relative errors V_F " << (r.V - VF) / VF << ", omega_F/omega_alpha "
+            << r.frequencyRatio / (omegaF / s.omegaAlpha) - 1 << "\n";
+  // docs/validation.md: -1.2e-8 (the secant refinement on the fitted damping, far inside its 1e-4
+  // stopping tolerance).
+  EXPECT_NEAR(r.V, VF, 1e-7 * VF);
   EXPECT_NEAR(r.Vstar, VF / (s.b * s.omegaAlpha * std::sqrt(s.mu)), 0.005 * r.Vstar);
   EXPECT_NEAR(r.q, 0.5 * s.rho * r.V * r.V, 1e-9 * r.q);
   EXPECT_NEAR(r.frequencyRatio, omegaF / s.omegaAlpha, 0.005 * omegaF / s.omegaAlpha);
+  EXPECT_NEAR(r.frequencyRatio, omegaF / s.omegaAlpha, 1e-7 * omegaF / s.omegaAlpha);  // measured 1.1e-8
   EXPECT_EQ(r.points.front().phase, "scan");
   EXPECT_LE(r.iterations, 10);
 }

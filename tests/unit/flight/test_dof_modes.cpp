@@ -1,8 +1,9 @@
-// Constrained dof modes: forced pitch, hinge (rigid pendulum), pitch_only, longitudinal, clamped,
-// and parameter validation.
+// Constrained dof modes: forced pitch, hinge (revolute joint: rigid pendulum, compound pendulum about
+// an inclined axis), ball joint, pitch_only, longitudinal, clamped, and parameter validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "csv.hpp"
 #include "flight_helpers.hpp"
@@ -101,13 +102,74 @@ TEST(FlightHinge, RigidBarReproducesThe90DegreePendulumPeriod) {
   EXPECT_LT(max_energy, 1e-9 * mass * g * L);
 }
 
-TEST(FlightHinge, ThreeAxisRotationAboutTheHingeConservesEnergy) {
+TEST(FlightHinge, RevoluteJointAboutAnInclinedAxisIsACompoundPendulum) {
+  // Axis a horizontal in G (body = G at t0), not a principal axis of J; the centre of mass at
+  // d = 0.5 m from the axis, level with it (90 degrees from hanging), 0.3 m along it. Released
+  // from rest it is a compound pendulum with I_a = a^T J a: the bottom is reached at the quarter
+  // period sqrt(I_a / (m g d)) K(1/sqrt 2). The products of inertia make the joint carry a moment
+  // normal to a; a ball joint from the same state leaves the axis.
+  const Vec3 a(0.6, 0.8, 0.0), u(0.8, -0.6, 0.0);  // u: unit normal from the axis to the centre of mass
+  const double d = 0.5;
+  FlightParameters p;
+  p.mass = 2.0;
+  p.r_cg = d * u + 0.3 * a;
+  const Mat3 J_cg = inertiaTensor(0.3, 0.5, 0.6, 0.04, 0.05, 0.03);
+  p.inertia = J_cg + p.mass * (p.r_cg.squaredNorm() * Mat3::Identity() - p.r_cg * p.r_cg.transpose());
+  p.dof_mode = DofMode::hinge;
+  p.hinge_axis = 2.5 * a;  // any length
+  p.g = 9.81;
+  p.integrator.n_substeps = 4;
+  const double I_a = a.dot(p.inertia * a);
+  const double quarter = std::sqrt(I_a / (p.mass * p.g * d)) * std::comp_ellint_1(std::sqrt(0.5));
+  const Vec3 v = a.cross(u);  // g_body . v = -g at release, 0 at the bottom
+  FlightCore core(p, 0.0);
+  const double h = 1e-3;
+  auto prev = core.outputs(Loads{});
+  double t_bottom = -1, max_dE = 0, max_off = 0, max_Ma = 0, max_Mc = 0;
+  for (int i = 0; i < 3000 && t_bottom < 0; ++i) {
+    core.step(h, noLoads());
+    const auto o = core.outputs(Loads{});
+    max_dE = std::max(max_dE, std::abs(o.kinetic_energy + o.potential_energy));
+    max_off = std::max(max_off, (o.omega - a * a.dot(o.omega)).norm() / o.omega.norm());
+    max_Ma = std::max(max_Ma, std::abs(o.M_constraint.dot(a)));
+    max_Mc = std::max(max_Mc, o.M_constraint.norm());
+    ASSERT_EQ(o.R_c, Vec3::Zero());
+    if (prev.g_body.dot(v) < 0 && o.g_body.dot(v) >= 0) {
+      const double f = -prev.g_body.dot(v) / (o.g_body.dot(v) - prev.g_body.dot(v));
+      t_bottom = core.time() - h + f * h;
+    }
+    prev = o;
+  }
+  ASSERT_GT(t_bottom, 0.0);
+  // Measured (docs/theory.md): 7.5e-10, 6.3e-15 m g d, 1.6e-15, 4.5e-16 m g d, 1.5 m g d, 0.37.
+  EXPECT_NEAR(t_bottom / quarter, 1.0, 1e-8) << "quarter period " << quarter << " s";
+  EXPECT_LT(max_dE, 5e-14 * p.mass * p.g * d);  // T + U_g = 0, released from rest at hinge level
+  EXPECT_LT(max_off, 1e-14);                    // omega stays on the axis
+  EXPECT_LT(max_Ma, 5e-15 * p.mass * p.g * d);  // the joint carries no moment about its axis...
+  EXPECT_GT(max_Mc, 0.5 * p.mass * p.g * d);    // ...but a large one normal to it
+  // The ball joint from the same release leaves the axis within the quarter period.
+  p.dof_mode = DofMode::ball;
+  FlightCore ball(p, 0.0);
+  double ball_off = 0;
+  for (int i = 0; i < 300; ++i) {
+    ball.step(h, noLoads());
+    const Vec3 w = ball.outputs(Loads{}).omega;
+    ball_off = std::max(ball_off, (w - a * a.dot(w)).norm() / w.norm());
+  }
+  std::printf(
+      "compound pendulum on an inclined hinge: t_bottom / quarter period - 1 = %.2e, max |T + U_g| %.2e J, "
+      "omega off the axis %.1e, |a . M_joint| %.1e N m, |M_joint| %.3f N m; ball joint off the axis %.3f\n",
+      t_bottom / quarter - 1.0, max_dE, max_off, max_Ma, max_Mc, ball_off);
+  EXPECT_GT(ball_off, 0.2);
+}
+
+TEST(FlightBall, ThreeAxisRotationAboutTheJointConservesEnergy) {
   FlightParameters p;
   p.mass = 2.0;
   p.r_cg = Vec3(0.5, 0.2, -0.1);
   const Mat3 J_cg = inertiaTensor(0.3, 0.5, 0.6, 0.01, 0.02, 0.03);
   p.inertia = J_cg + p.mass * (p.r_cg.squaredNorm() * Mat3::Identity() - p.r_cg * p.r_cg.transpose());
-  p.dof_mode = DofMode::hinge;
+  p.dof_mode = DofMode::ball;
   p.omega0 = Vec3(1.0, 0.5, -2.0);
   p.R0 = Vec3(1.0, 2.0, -3.0);
   p.integrator.n_substeps = 5;
@@ -127,7 +189,7 @@ TEST(FlightHinge, ThreeAxisRotationAboutTheHingeConservesEnergy) {
     ASSERT_LT((o.F_constraint - p.mass * (a_cg - o.g_body)).norm(), 1e-10);
   }
   EXPECT_LT(max_dE / (p.mass * p.g * p.r_cg.norm()), 1e-9);
-  EXPECT_LT(max_M, 1e-11);  // the hinge transmits no moment
+  EXPECT_LT(max_M, 1e-11);  // the ball joint transmits no moment
 }
 
 TEST(FlightPitchOnly, RotatesAboutAFixedCentreOfMass) {
@@ -259,6 +321,17 @@ TEST(FlightParameters, BadValuesAreRejectedWithTheParameterName) {
   p.mass = 10.0;
   p.r_cg = Vec3(1.0, 0.0, 0.0);  // inertia given about the cg instead of O_b
   expectMessage(p, "inertia about the centre of mass");
+  p = FlightParameters{};
+  p.dof_mode = DofMode::hinge;
+  p.hinge_axis = Vec3::Zero();
+  expectMessage(p, "'hinge_axis.x/y/z' = (0, 0, 0)");
+  p = FlightParameters{};
+  p.dof_mode = DofMode::hinge;
+  p.hinge_axis = Vec3(1.0, 1.0, 0.0);
+  p.omega0 = Vec3(1.0, 0.0, 0.0);
+  expectMessage(p, "must be along hinge_axis");
+  p.omega0 = Vec3(2.0, 2.0, 0.0) * (1.0 + 1e-15);  // along the axis up to rounding: accepted
+  EXPECT_NO_THROW(FlightCore(p, 0.0));
   p = FlightParameters{};
   p.integrator.kind = IntegratorKind::adaptive;
   p.integrator.rtol = 0.0;

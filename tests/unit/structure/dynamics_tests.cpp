@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <iostream>
 
 #include "beam_fixture.hpp"
@@ -314,7 +315,10 @@ TEST(FlexiblePendulum, EnergyStaysZeroWithFourAndEightModes) {
       if (t_vertical < 0 && angle >= M_PI / 2 && prevAngle < M_PI / 2) t_vertical = s.state.t;
       prevAngle = angle;
     }
-    EXPECT_LE(maxE, 1e-4 * maxT) << n << " modes";
+    // docs/validation.md: 2.3e-12 (4 modes) and 1.6e-10 (8 modes, omega_8 h = 0.24) of max T; RK4's
+    // error, so a dropped or wrong term (which breaks the energy balance) shows far above these.
+    std::printf("flexible pendulum, %d modes, h = 0.1 ms: max |T + U + U_g| / max T = %.3e\n", n, maxE / maxT);
+    EXPECT_LE(maxE, (n == 4 ? 2e-11 : 1.5e-9) * maxT) << n << " modes";
     // max T about m g L / 2 = 10.99 J (reached at the vertical).
     EXPECT_NEAR(maxT, 1.245 * 9.81 * 0.9, 0.02 * 10.99);
     // Rigid uniform bar: horizontal to vertical in 0.64846 s (derived_quantities.csv); the stiff

@@ -19,10 +19,11 @@ enum class DofMode : int {
   longitudinal = 1,  // u, w, q only (x, z, pitch)
   pitch_only = 2,    // rotation about body y, centre of mass fixed (or in uniform translation)
   forced_pitch = 3,  // theta = alpha0 + alpha_m sin(omega_f t) imposed, uniform horizontal flight
-  hinge = 4,         // three rotations about O_b, O_b fixed (or in uniform translation)
+  hinge = 4,         // revolute joint: rotation about hinge_axis through O_b, O_b fixed (or in uniform translation)
   clamped = 5,       // no rigid motion (uniform translation with the initial V_c)
+  ball = 6,          // ball joint: three rotations about O_b, O_b fixed (or in uniform translation)
 };
-inline constexpr int kNumDofModes = 6;
+inline constexpr int kNumDofModes = 7;
 const char* dofModeName(DofMode m);
 
 struct FlightParameters {
@@ -30,6 +31,7 @@ struct FlightParameters {
   Mat3 inertia = Mat3::Identity();  // kg m^2, tensor about O_b in body axes (inertiaTensor())
   Vec3 r_cg = Vec3::Zero();         // m, centre of mass relative to O_b, body axes
   DofMode dof_mode = DofMode::free;
+  Vec3 hinge_axis = Vec3::UnitY();  // body axes, dof_mode hinge: the joint axis (normalised by the core)
   // Initial state (at t0). Position of O_b in G (z down), 3-2-1 Euler angles, body velocity of
   // O_b and body rates.
   Vec3 R0 = Vec3::Zero();
@@ -105,6 +107,9 @@ class FlightCore {
   void rhs(double t, const double* y, double* ydot) const;
   void project(double t, double* y) const;
   void kinematicState(double t, double* y) const;  // forced_pitch and clamped
+  bool pivoted() const {
+    return p_.dof_mode == DofMode::pitch_only || p_.dof_mode == DofMode::hinge || p_.dof_mode == DofMode::ball;
+  }
 
   FlightParameters p_;
   double t0_ = 0.0;
@@ -114,7 +119,8 @@ class FlightCore {
   Eigen::LLT<Eigen::Matrix<double, 6, 6>> M6_llt_;
   Eigen::LLT<Eigen::Matrix3d> longitudinal_llt_;  // rows/cols (u, w, q) of M6
   Vec3 s_;                                        // first mass moment m r_cg
-  Vec3 r_pivot_ = Vec3::Zero();                   // fixed point of pitch_only / hinge, from O_b
+  Vec3 r_pivot_ = Vec3::Zero();                   // fixed point of pitch_only / hinge / ball, from O_b
+  Vec3 axis_ = Vec3::UnitY();                     // unit hinge axis (body), pitch_only: y
   Mat3 J_pivot_ = Mat3::Identity();               // inertia about the pivot
   Eigen::LLT<Mat3> J_pivot_llt_;
   Vec3 R_pivot0_ = Vec3::Zero();  // pivot in G at t0
