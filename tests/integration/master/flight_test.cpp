@@ -59,6 +59,7 @@ TEST(MasterFlight, DefaultScenarioEqualsDirectCoreRun) {
   p.inertia = fl::inertiaTensor(real("I_xx"), real("I_yy"), real("I_zz"), real("I_xy"), real("I_xz"), real("I_yz"));
   p.r_cg = {real("r_cg.x"), real("r_cg.y"), real("r_cg.z")};
   p.dof_mode = static_cast<fl::DofMode>(integer("dof_mode"));
+  p.hinge_axis = {real("hinge_axis.x"), real("hinge_axis.y"), real("hinge_axis.z")};
   p.R0 = {real("init.x"), real("init.y"), real("init.z")};
   p.phi0 = real("init.phi");
   p.theta0 = real("init.theta");

@@ -3,7 +3,8 @@
 # rigid-flexible oracle of fmu_structure/core run in the test (same modes, same step).
 if(TARGET flight_package AND TARGET structure_package AND TARGET flexflight_structure_core)
   add_executable(pendulum_master_tests pendulum_test.cpp)
-  target_link_libraries(pendulum_master_tests PRIVATE flexflight_run flexflight_structure_core GTest::gtest_main)
+  target_link_libraries(pendulum_master_tests PRIVATE flexflight_run flexflight_structure_core flexflight_flight_core
+    GTest::gtest_main)
   target_compile_definitions(pendulum_master_tests PRIVATE
     FLEXFLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLEXFLIGHT_FMU_DIR="${FLEXFLIGHT_FMU_DIR}"

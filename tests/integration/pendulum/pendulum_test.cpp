@@ -11,6 +11,7 @@
 // the co-simulated states in the CSV: eta, eta_dot (structure), omega and g_body (flight);
 // O_b is the fixed hinge, so -m g.R = 0.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -18,13 +19,13 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
+#include "flexflight/flight/flight_core.hpp"
 #include "flexflight/master/results.hpp"
 #include "flexflight/master/run.hpp"
 #include "flexflight/master/scenario.hpp"
-#include "flexflight/structure/modal_integrals.hpp"
 #include "flexflight/modal/modal_model.hpp"
+#include "flexflight/structure/modal_integrals.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
 
 namespace fs = std::filesystem;
@@ -235,4 +236,60 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
   // The algebraic loop F_el/M_el <-> omega_dot converges in a few IQN-ILS iterations.
   EXPECT_LE(run.iterationsPerStep, 3.5);
   EXPECT_LE(run.maxIterations, 6);
+}
+
+// The flight FMU's hinge and the oracle's are the same revolute joint also out of the plane: a
+// rigid body of four point masses (products of inertia, centre of mass off the axis) on a hinge
+// about an inclined body axis, released from rest, swings identically in the flight core
+// (dof_mode hinge, hinge_axis) and in the monolithic solver (Hinge constraint, no modes).
+TEST(HingeJoint, FlightCoreEqualsTheOracleAboutAnInclinedNonPrincipalAxis) {
+  st::ModalModel body;
+  const Eigen::Vector3d x[4] = {{0.9, 0.1, 0.0}, {0.4, -0.3, 0.2}, {1.2, 0.5, -0.1}, {0.2, 0.2, 0.3}};
+  const double mass[4] = {0.7, 1.1, 0.4, 0.9};
+  for (int i = 0; i < 4; ++i) {
+    body.node_ids.push_back(i + 1);
+    body.nodes.push_back(x[i]);
+    body.masses.push_back({mass[i], Eigen::Matrix3d::Identity() * 1e-3});
+  }
+  body.phi = Eigen::MatrixXd::Zero(24, 0);
+  const st::ModalIntegrals I(body, 0);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, 1.0, -0.4).normalized();
+  st::RigidFlexibleSolver oracle(I, st::RigidConstraint::Hinge, Eigen::Vector3d(0, 0, 9.81), axis);
+  oracle.state.eta = oracle.state.eta_dot = Eigen::VectorXd::Zero(0);
+
+  namespace fl = flexflight::flight;
+  fl::FlightParameters p;
+  p.mass = I.mass;
+  p.r_cg = I.s0 / I.mass;
+  p.inertia = I.J0;
+  p.dof_mode = fl::DofMode::hinge;
+  p.hinge_axis = axis;
+  p.R0 = Eigen::Vector3d::Zero();
+  p.V0 = Eigen::Vector3d::Zero();
+  p.g = 9.81;
+  p.integrator.n_substeps = 1;
+  fl::FlightCore flight(p, 0.0);
+  const fl::LoadsAt none = [](double) { return fl::Loads{}; };
+  const double h = 1e-3;
+  double maxAngle = 0, maxRate = 0, maxDiff = 0, maxOff = 0;
+  for (int k = 0; k < 2000; ++k) {  // 2 s: several swings
+    oracle.step(h);
+    flight.step(h, none);
+    const fl::FlightOutputs o = flight.outputs(fl::Loads{});
+    const Eigen::Quaterniond qf(o.quat[0], o.quat[1], o.quat[2], o.quat[3]);
+    maxDiff = std::max(maxDiff, qf.angularDistance(oracle.state.q));
+    maxAngle = std::max(maxAngle, oracle.state.q.angularDistance(Eigen::Quaterniond::Identity()));
+    maxRate = std::max(maxRate, (o.omega - oracle.state.w).norm());
+    maxOff = std::max(maxOff, (oracle.state.w - axis * axis.dot(oracle.state.w)).norm());
+  }
+  std::printf(
+      "inclined hinge, rigid: max swing %.3f rad, max attitude difference flight - oracle %.2e rad, rate %.2e rad/s\n",
+      maxAngle, maxDiff, maxRate);
+  EXPECT_GT(maxAngle, 0.5);
+  EXPECT_LT(maxOff, 1e-12);
+  // Same equations, both RK4 at 1 ms (the flight core integrates the quaternion and omega, the
+  // oracle the reduced rate on the admissible velocity): agreement to round-off growth, measured
+  // 3.7e-12 rad and 8.7e-12 rad/s (docs/validation.md).
+  EXPECT_LT(maxDiff, 3e-11);
+  EXPECT_LT(maxRate, 1e-10);
 }

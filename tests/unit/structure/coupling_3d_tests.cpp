@@ -49,10 +49,22 @@ FeModel strip(const Eigen::Vector3d& dir, const Eigen::Vector3d& v_ref, double L
   return m;
 }
 
+// The paper's linear model, which the reference is: a modal model that carries geometric
+// stiffness matrices (the stiffening of the modal file's version 2) has them dropped here.
+template <class Model>
+auto linearModel(Model m, int) -> decltype(m.geometric_stiffness.clear(), Model()) {
+  m.geometric_stiffness.clear();
+  return m;
+}
+template <class Model>
+Model linearModel(Model m, long) {
+  return m;
+}
+
 // Free-free strip along an oblique direction: J0 is full in body axes.
 ModalModel freeBody() {
   const FeModel fe = strip(Eigen::Vector3d(1, 0.3, -0.2), Eigen::Vector3d(0, 0, 1), 1.2);
-  return makeModalModel(fe, modalAnalysis(fe, {kModes}));
+  return linearModel(makeModalModel(fe, modalAnalysis(fe, {kModes})), 0);
 }
 
 // A hub (2 kg point mass with rotary inertia at O_b = node 0, clamped: cantilever modes) carrying
@@ -61,7 +73,7 @@ ModalModel armOnHub() {
   FeModel fe = strip(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1.0);
   fe.masses.push_back(PointMass{0, 2.0, Eigen::Vector3d(0.02, 0.015, 0.025).asDiagonal()});
   fe.clamp(0);
-  return makeModalModel(fe, modalAnalysis(fe, {kModes}));
+  return linearModel(makeModalModel(fe, modalAnalysis(fe, {kModes})), 0);
 }
 
 Eigen::Vector3d centreOfMass(const ModalModel& m) {
