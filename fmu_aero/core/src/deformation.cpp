@@ -352,6 +352,13 @@ std::vector<Vec3> MeshDeformation::positions(const std::vector<Vec3>& d_wall) co
   return x;
 }
 
+void MeshDeformation::positions(const std::vector<Vec3>& d_wall, std::vector<double>& x) const {
+  const std::vector<Vec3> d = displacement(d_wall);
+  x.resize(3 * d.size());
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (int c = 0; c < 3; ++c) x[3 * i + c] = mesh_->x[i][c] + d[i][c];
+}
+
 std::vector<Vec3> MeshDeformation::jacobiDisplacement(const std::vector<Vec3>& d_wall, double tol, int max_iter,
                                                       int* iterations) const {
   const int n = mesh_->nNodes();

@@ -65,28 +65,57 @@ Vec3 faceNormal(const CellTopology& t, const int* cn, const std::vector<Vec3>& x
 double tetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return dot(cross(sub(b, a), sub(c, a)), sub(d, a)) / 6.0;
 }
-}  // namespace
 
-void cellDihedralRange(const Mesh& mesh, const std::vector<Vec3>& x, int c, double& lo, double& hi) {
+// Monotonic in atan2(s, c) over (-pi, pi] without the transcendental: the extremes over the
+// cells are found with it and only they are converted to angles.
+double pseudoAngle(double s, double c) {
+  const double a = std::abs(s) + std::abs(c);
+  if (a == 0) return 0;
+  const double p = s / a;
+  return c >= 0 ? p : (s >= 0 ? 2 - p : -2 - p);
+}
+
+// (s, c) of the angle from n1 to n2 about each edge (as face 1 traverses it; positive for a
+// convex edge; interior angle pi - atan2(s, c), above pi for a folded, concave edge): those of
+// the largest and the smallest interior angle of cell c.
+void edgeAngleExtremes(const Mesh& mesh, const std::vector<Vec3>& x, int c, double hi_sc[2], double lo_sc[2]) {
   const CellTopology& t = topology(mesh.cell_type[c]);
   const EdgeFaces& ef = edgeFaces(mesh.cell_type[c]);
   const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
   Vec3 n[6];
   for (int f = 0; f < t.n_faces; ++f) n[f] = faceNormal(t, cn, x, f);
-  lo = 1e300;
-  hi = -1e300;
+  double p_min = 1e300, p_max = -1e300;
   for (int e = 0; e < t.n_edges; ++e) {
     const Vec3& n1 = n[ef.face[e][0]];
     const Vec3& n2 = n[ef.face[e][1]];
-    Vec3 te = sub(x[cn[t.edge[e][1]]], x[cn[t.edge[e][0]]]);
+    const Vec3 te = sub(x[cn[t.edge[e][1]]], x[cn[t.edge[e][0]]]);
     const double len = std::sqrt(dot(te, te));
-    // Angle from n1 to n2 about the edge as face 1 traverses it: positive for a convex edge;
-    // the interior angle is pi minus it (above pi for a folded, concave edge).
     const double s = ef.sign0[e] * dot(cross(n1, n2), te) / (len > 0 ? len : 1.0);
-    const double a = 3.14159265358979323846 - std::atan2(s, dot(n1, n2));
-    lo = std::min(lo, a);
-    hi = std::max(hi, a);
+    const double co = dot(n1, n2);
+    const double p = pseudoAngle(s, co);
+    if (p < p_min) {  // smallest angle between the normals: largest interior angle
+      p_min = p;
+      hi_sc[0] = s;
+      hi_sc[1] = co;
+    }
+    if (p > p_max) {
+      p_max = p;
+      lo_sc[0] = s;
+      lo_sc[1] = co;
+    }
   }
+}
+
+double interiorAngle(const double sc[2]) {
+  return 3.14159265358979323846 - std::atan2(sc[0], sc[1]);
+}
+}  // namespace
+
+void cellDihedralRange(const Mesh& mesh, const std::vector<Vec3>& x, int c, double& lo, double& hi) {
+  double hi_sc[2], lo_sc[2];
+  edgeAngleExtremes(mesh, x, c, hi_sc, lo_sc);
+  lo = interiorAngle(lo_sc);
+  hi = interiorAngle(hi_sc);
 }
 
 std::string describeCell(const Mesh& mesh, const std::vector<Vec3>& x, int c) {
@@ -105,8 +134,8 @@ MeshQuality meshQuality(const Mesh& mesh, const std::vector<Vec3>& x) {
     throw ConfigurationError("mesh quality: " + std::to_string(x.size()) + " node positions for a mesh of " +
                              std::to_string(mesh.nNodes()) + " nodes");
   MeshQuality q;
-  q.min_volume = q.min_subvolume = q.min_dihedral = 1e300;
-  q.max_dihedral = -1e300;
+  q.min_volume = q.min_subvolume = 1e300;
+  double hi_p = 1e300, lo_p = -1e300, hi_sc[2] = {0, 1}, lo_sc[2] = {0, 1};
   for (int c = 0; c < mesh.nCells(); ++c) {
     double vol = 0, smallest = 0;
     if (mesh.cell_type[c] == CellType::Tet) {
@@ -126,17 +155,24 @@ MeshQuality meshQuality(const Mesh& mesh, const std::vector<Vec3>& x) {
       q.min_subvolume = smallest;
       q.min_subvolume_cell = c;
     }
-    double lo = 0, hi = 0;
-    cellDihedralRange(mesh, x, c, lo, hi);
-    if (hi > q.max_dihedral) {
-      q.max_dihedral = hi;
+    double hs[2], ls[2];
+    edgeAngleExtremes(mesh, x, c, hs, ls);
+    const double ph = pseudoAngle(hs[0], hs[1]), pl = pseudoAngle(ls[0], ls[1]);
+    if (ph < hi_p) {
+      hi_p = ph;
+      hi_sc[0] = hs[0];
+      hi_sc[1] = hs[1];
       q.max_dihedral_cell = c;
     }
-    if (lo < q.min_dihedral) {
-      q.min_dihedral = lo;
+    if (pl > lo_p) {
+      lo_p = pl;
+      lo_sc[0] = ls[0];
+      lo_sc[1] = ls[1];
       q.min_dihedral_cell = c;
     }
   }
+  q.max_dihedral = interiorAngle(hi_sc);
+  q.min_dihedral = interiorAngle(lo_sc);
   return q;
 }
 

@@ -69,7 +69,13 @@ TEST(AeroDeformation, FactoredSolveEqualsJacobiIteration) {
     std::printf("%s: %d nodes, Jacobi %d sweeps, max |d_factored - d_Jacobi| / max |d_wall| = %.2e\n",
                 stiffeningName(s), m.nNodes(), its, err);
     EXPECT_LT(its, 200000);
-    EXPECT_LT(err, 1e-8) << stiffeningName(s);
+    EXPECT_LT(err, 1e-12) << stiffeningName(s);  // the issue asks for 1e-8
+    // The flat layout for Solver::setNextPositions holds the same positions.
+    std::vector<double> flat;
+    def.positions(dw, flat);
+    const std::vector<Vec3> x = def.positions(dw);
+    for (int i = 0; i < m.nNodes(); ++i)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(flat[3 * i + c], x[i][c]);
   }
 }
 
@@ -133,10 +139,18 @@ TEST(AeroDeformation, StiffeningKeepsBoundaryLayerCellsValid) {
     const MeshDeformation stiff(m, {"plate"}, {"sides"});
     const MeshQuality qp = quality("blayer 10 deg, plain springs", m, plain.positions(dw));
     const MeshQuality qs = quality("blayer 10 deg, wall-distance springs", m, stiff.positions(dw));
-    EXPECT_GT(qp.invalid_cells, 0);
+    EXPECT_GE(qp.invalid_cells, 3);  // 9
+    EXPECT_LE(qp.invalid_cells, 90);
     EXPECT_THROW(checkMeshQuality(m, plain.positions(dw)), flexflight::StepFailure);
     EXPECT_EQ(qs.invalid_cells, 0);
-    EXPECT_LT(qs.max_dihedral, 165 * kDeg);
+    EXPECT_LT(qs.max_dihedral, 165 * kDeg);  // 158.5 deg
+    EXPECT_GT(qs.min_dihedral, 15 * kDeg);   // 22.3 deg
+    // The inverse-volume stiffening (same exponent) does as well on this mesh.
+    const MeshQuality qv =
+        quality("blayer 10 deg, inverse-volume springs", m,
+                MeshDeformation(m, {"plate"}, {"sides"}, stiffening(Stiffening::InverseVolume)).positions(dw));
+    EXPECT_EQ(qv.invalid_cells, 0);
+    EXPECT_LT(qv.max_dihedral, 165 * kDeg);
   }
   {
     const Mesh m = readGmsh(meshPath("plate.msh"));
@@ -157,7 +171,8 @@ TEST(AeroDeformation, InvertingDeflectionIsRefusedWithTheCellNamed) {
   const MeshDeformation def(m, {"fin"}, {"root"});
   const std::vector<Vec3> x = def.positions(finRotation(m, 60 * kDeg));
   const MeshQuality q = meshQuality(m, x);
-  ASSERT_GT(q.invalid_cells, 0);
+  ASSERT_GE(q.invalid_cells, 10);  // 32
+  EXPECT_LE(q.invalid_cells, 300);
   try {
     checkMeshQuality(m, x);
     FAIL() << "no StepFailure";

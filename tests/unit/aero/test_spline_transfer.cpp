@@ -99,7 +99,7 @@ TEST(AeroSpline, AffineFieldsReproducedToRoundOff) {
     for (std::size_t k = 0; k < w.size(); ++k)
       for (int c = 0; c < 3; ++c) err = std::max(err, std::abs(uw[k][c] - f(w[k])[c]));
     std::printf("volume kernel, affine field: max error %.2e (field ~ 3)\n", err);
-    EXPECT_LT(err, 1e-12);
+    EXPECT_LT(err, 2e-14);
   }
   {
     // Mid-plane nodes and wall rotated 30 deg about x: the plate kernel works in the best-fit plane.
@@ -124,7 +124,7 @@ TEST(AeroSpline, AffineFieldsReproducedToRoundOff) {
     for (std::size_t k = 0; k < wr.size(); ++k)
       for (int q = 0; q < 3; ++q) err = std::max(err, std::abs(uw[k][q] - g(wr[k])[q]));
     std::printf("plate kernel, in-plane affine field: max error %.2e\n", err);
-    EXPECT_LT(err, 1e-12);
+    EXPECT_LT(err, 2e-14);
   }
 }
 
@@ -155,8 +155,11 @@ TEST(AeroSpline, SmoothFieldErrorFallsWithNodeDensity) {
     const double r1 = std::log2(err[0] / err[1]), r2 = std::log2(err[1] / err[2]);
     std::printf("%s kernel: max error / max field at h = 1/4, 1/8, 1/16: %.3e %.3e %.3e, rates %.2f %.2f\n",
                 splineKernelName(kind), err[0], err[1], err[2], r1, r2);
+    // Observed: plate 1.73 then 3.06, volume 1.22 then 2.32 (boundary rows of the wall limit
+    // the first refinement; the error is the maximum over the wall).
     EXPECT_GT(r1, kind == SplineKernel::Plate ? 1.5 : 1.0);
-    EXPECT_GT(r2, kind == SplineKernel::Plate ? 1.5 : 1.0);
+    EXPECT_GT(r2, kind == SplineKernel::Plate ? 2.5 : 2.0);
+    EXPECT_LT(err[2], kind == SplineKernel::Plate ? 1e-3 : 3e-3);
   }
 }
 
@@ -215,6 +218,14 @@ TEST(AeroSpline, ConservativeLoads) {
     for (std::size_t p = 0; p < xs.size(); ++p)
       Ws += fs[3 * p] * u[p][0] + fs[3 * p + 1] * u[p][1] + fs[3 * p + 2] * u[p][2];
     EXPECT_LT(std::abs(Ws - Ww), 1e-12 * Wabs) << splineKernelName(kind);
+    double eF = 0, eM = 0;
+    for (int c = 0; c < 3; ++c) {
+      eF = std::max(eF, std::abs(Fs[c] - Fw[c]) / Fabs);
+      eM = std::max(eM, std::abs(Ms[c] - Mw[c]) / Mabs);
+    }
+    std::printf("%s kernel: relative force error %.1e, moment %.1e%s, work %.1e\n", splineKernelName(kind), eF, eM,
+                kind == SplineKernel::Plate ? " (all components; in-plane arms checked)" : "",
+                std::abs(Ws - Ww) / Wabs);
   }
 }
 

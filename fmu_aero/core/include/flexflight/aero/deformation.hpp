@@ -14,6 +14,7 @@
 //   rudder.addDisplacement(delta, d);                              // + control surface
 //   std::vector<Vec3> x = def.positions(d);                        // all nodes, x0 + d
 //   checkMeshQuality(mesh, x, bounds);                             // throws StepFailure
+//   solver.setNextPositions(flat x)                                // then step()
 // Displacements are about the initial grid (Mesh::x); a rigid motion of the whole vehicle is
 // applied on top by the caller (a rigid transform, no solve).
 #include <memory>
@@ -65,6 +66,8 @@ class MeshDeformation {
   std::vector<Vec3> displacement(const std::vector<Vec3>& d_wall) const;
   /// Node positions x0 + displacement(d_wall).
   std::vector<Vec3> positions(const std::vector<Vec3>& d_wall) const;
+  /// The same positions, 3 per node (the layout of Solver::setNextPositions).
+  void positions(const std::vector<Vec3>& d_wall, std::vector<double>& x) const;
 
   /// The paper's Jacobi iteration on the same springs and boundary data (reference for the
   /// factored solve; slow: iterations ~ (mesh size / edge length)^2). Stops when the largest
