@@ -191,6 +191,9 @@
     <ScalarVariable name="frequency[15]" valueReference="162" causality="calculatedParameter" variability="fixed" initial="calculated" description="natural frequency of mode 15 (after stiffness_scale; 0 if not live)"><Real unit="Hz"/></ScalarVariable>
     <ScalarVariable name="frequency[16]" valueReference="163" causality="calculatedParameter" variability="fixed" initial="calculated" description="natural frequency of mode 16 (after stiffness_scale; 0 if not live)"><Real unit="Hz"/></ScalarVariable>
     <ScalarVariable name="geometry.axes" valueReference="164" causality="parameter" variability="fixed" description="body x, y, z in terms of the model file's geometry axes, a signed permutation such as '-x +y -z' (docs/conventions.md)"><String start="+x +y +z"/></ScalarVariable>
+    <ScalarVariable name="geometric_stiffening" valueReference="165" causality="parameter" variability="fixed" description="geometric (stress) stiffening by the inertial and gravity loads from the model file's geometric stiffness (format 2); false: the paper's linear modal model"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="coupling_energy" valueReference="166" causality="output" variability="continuous" description="rigid-elastic cross terms of the kinetic energy: flight.kinetic_energy + kinetic_energy + coupling_energy is the vehicle's"><Real unit="J"/></ScalarVariable>
+    <ScalarVariable name="gravity_energy" valueReference="167" causality="output" variability="continuous" description="elastic part of the gravity potential -g_body.(s(eta) - s0): flight.potential_energy + gravity_energy is the vehicle's"><Real unit="J"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -262,6 +265,8 @@
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
       <Unknown index="147" dependencies=""/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="80"/>
@@ -348,6 +353,8 @@
       <Unknown index="161"/>
       <Unknown index="162"/>
       <Unknown index="163"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

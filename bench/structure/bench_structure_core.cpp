@@ -46,10 +46,13 @@ static void bench_structure_modal_2000(benchmark::State& state) {
 BENCHMARK(bench_structure_modal_2000)->Unit(benchmark::kMillisecond);
 
 // One communication step: 20 modes, 10 RK4 sub-steps, rigid motion constant over the step
-// (coefficients formed once per step), or varying at each stage (formed 40 times).
+// (coefficients formed once per step), or varying at each stage (formed 40 times); second
+// argument: geometric stiffening on (1, the default of the FMU) or off (0, the linear model).
 static void bench_structure_step20(benchmark::State& state) {
   const bool varying = state.range(0) != 0;
-  const st::ModalIntegrals I(model20(), 20);
+  st::ModalModel model = model20();
+  if (state.range(1) == 0) model.geometric_stiffness.clear();
+  const st::ModalIntegrals I(model, 20);
   st::ElasticDynamics d(I, st::ElasticIntegrator::RK4, 10);
   d.eta_dot.setConstant(1e-3);
   const st::ElasticInputs in = [varying](double tau, st::RigidMotion& m, Eigen::VectorXd& Q) {
@@ -67,6 +70,6 @@ static void bench_structure_step20(benchmark::State& state) {
     benchmark::DoNotOptimize(d.eta.data());
   }
 }
-BENCHMARK(bench_structure_step20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bench_structure_step20)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -6,11 +6,13 @@ find_package(Spectra 1.0 REQUIRED)
 add_library(flexflight_structure_core STATIC
   src/fe_model.cpp
   src/modal_analysis.cpp
+  src/geometric_stiffness.cpp
   src/mode_import.cpp
   src/fe_input.cpp
   src/modal_integrals.cpp
   src/elastic_dynamics.cpp
-  src/rigid_flexible.cpp)
+  src/rigid_flexible.cpp
+  src/validity.cpp)
 target_include_directories(flexflight_structure_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flexflight_structure_core
   PUBLIC Eigen3::Eigen flexflight_modal

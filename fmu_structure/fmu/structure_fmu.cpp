@@ -11,6 +11,7 @@
 #include "flexflight/modal/geometry_frame.hpp"
 #include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/mode_import.hpp"
+#include "flexflight/structure/validity.hpp"
 #include "fmi2/slave.hpp"
 #include "structure_variables.hpp"
 
@@ -45,6 +46,7 @@ class Structure : public Model {
     bind(vr::geometry_origin_y, &origin_[1]);
     bind(vr::geometry_origin_z, &origin_[2]);
     bind(vr::geometry_axes, &axes_);
+    bind(vr::geometric_stiffening, &stiffening_);
     for (int k = 0; k < kMaxModes; ++k) {
       bind(vr::eta0_1 + k, &eta0_[k]);
       bind(vr::eta_dot0_1 + k, &etaDot0_[k]);
@@ -74,6 +76,8 @@ class Structure : public Model {
     bind(vr::M_el_z, &Mel_[2]);
     bind(vr::strain_energy, &strainEnergy_);
     bind(vr::kinetic_energy, &kineticEnergy_);
+    bind(vr::coupling_energy, &couplingEnergy_);
+    bind(vr::gravity_energy, &gravityEnergy_);
   }
 
   void initialize(double t0) override {
@@ -100,6 +104,7 @@ class Structure : public Model {
                   " (RK4 unstable? omega_max h / n_substeps = " + std::to_string(omegaMax_ * h / nSubsteps_) + ", needs < 2.8)");
     tNow_ = t + h;
     publish(tNow_);
+    checkValidity(tNow_);
   }
 
   void updateOutputs() override {
@@ -169,6 +174,14 @@ class Structure : public Model {
       throw Error(std::string("parameter ") + e.what());
     }
     model_ = modal::toBodyFrame(file_.truncated(nModes_), frame);
+    if (!stiffening_) {
+      model_.geometric_stiffness.clear();  // the paper's linear modal model
+    } else if (!model_.hasGeometricStiffness() && warnedNoStiffening_ != path) {
+      warnedNoStiffening_ = path;  // once per file, although initialization may rebuild
+      logWarning("model_file '" + path + "' has no geometric stiffness (format version 1): running without geometric stiffening; " +
+                 "write the file again with 'flexflight modes' (format 2) to include it, or set geometric_stiffening = false");
+    }
+    warnedDeformation_ = warnedStiffness_ = false;
     if (dampingRatio_ > 0) model_.damping_ratio.setConstant(dampingRatio_);
     if (!model_.hasMasses()) {
       if (coupling_) throw Error(st::missingMassesMessage(path) + " Set 'coupling' = false for uncoupled modal dynamics.");
@@ -221,6 +234,8 @@ class Structure : public Model {
     }
     strainEnergy_ = dyn_->strainEnergy();
     kineticEnergy_ = dyn_->kineticEnergy();
+    couplingEnergy_ = coupling_ ? dyn_->couplingEnergy(m) : 0.0;
+    gravityEnergy_ = coupling_ ? dyn_->gravityEnergy(m) : 0.0;
     for (int j = 0; j < kMonitors; ++j) {
       const int i = monitorIndex_[j];
       const Eigen::Vector3d d = i < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(model_.phi.block(6 * i, 0, 3, nModes_) * dyn_->eta);
@@ -228,11 +243,36 @@ class Structure : public Model {
     }
   }
 
+  // Warns once per instance when the modal model leaves its range of validity (docs/structure.md).
+  void checkValidity(double t) {
+    if (!warnedDeformation_) {
+      const st::DeformationCheck d = st::checkDeformation(model_, dyn_->eta);
+      if (d.exceeded()) {
+        warnedDeformation_ = true;
+        logWarning("t = " + std::to_string(t) + " s: node " + std::to_string(model_.node_ids[d.node]) + " is displaced by " +
+                   std::to_string(d.translation) + " m, more than " + std::to_string(100 * st::kSmallDeformationLimit) +
+                   " % of the structure's size " + std::to_string(d.size) + " m: beyond the small-deformation range of the modal model");
+      }
+    }
+    if (!warnedStiffness_ && coupling_) {
+      st::RigidMotion m;
+      inputsAt(t, m, Qv_);
+      const st::StiffnessCheck k = st::checkEffectiveStiffness(*integrals_, m);
+      if (!k.positive) {
+        warnedStiffness_ = true;
+        logWarning("t = " + std::to_string(t) + " s: the effective modal stiffness K + N(omega) + k_G is not positive definite (eigenvalue " +
+                   std::to_string(k.min_eigenvalue) + ", mostly mode " + std::to_string(k.mode + 1) +
+                   "): the rotation softens the structure more than it stiffens it; the modal model is not valid here" +
+                   (integrals_->stiffening() ? "" : " (geometric stiffening is off)"));
+      }
+    }
+  }
+
   // Parameters.
   std::string modelFile_, integrator_, axes_;
   int nModes_ = 0, nSubsteps_ = 0;
   double stiffnessScale_ = 0, dampingRatio_ = 0, rtol_ = 0, atol_ = 0;
-  bool coupling_ = true;
+  bool coupling_ = true, stiffening_ = true;
   double origin_[3] = {0, 0, 0};
   double eta0_[kMaxModes] = {}, etaDot0_[kMaxModes] = {};
   int monitorNode_[kMonitors] = {};
@@ -242,16 +282,17 @@ class Structure : public Model {
   unsigned motionVr_[15] = {};
   // Outputs.
   double eta_[kMaxModes] = {}, etaDot_[kMaxModes] = {}, etaDdot_[kMaxModes] = {}, frequency_[kMaxModes] = {};
-  double Fel_[3] = {}, Mel_[3] = {}, strainEnergy_ = 0, kineticEnergy_ = 0;
+  double Fel_[3] = {}, Mel_[3] = {}, strainEnergy_ = 0, kineticEnergy_ = 0, couplingEnergy_ = 0, gravityEnergy_ = 0;
   double monitor_[kMonitors][3] = {};
   // Core objects (rebuilt from the parameters by initialize).
-  std::string loadedPath_;
+  std::string loadedPath_, warnedNoStiffening_;
   st::ModalModel file_, model_;
   std::unique_ptr<st::ModalIntegrals> integrals_;
   std::unique_ptr<st::ElasticDynamics> dyn_;
   std::array<int, kMonitors> monitorIndex_{};
   Eigen::VectorXd Qv_;
   double omegaMax_ = 0, tNow_ = 0;
+  bool warnedDeformation_ = false, warnedStiffness_ = false;
 };
 }  // namespace
 

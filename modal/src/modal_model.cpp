@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "flexflight/modal/load_cases.hpp"
 #include "flexflight/modal/text_reader.hpp"
 
 namespace flexflight::modal {
@@ -18,6 +19,7 @@ ModalModel ModalModel::truncated(int n) const {
   m.generalized_mass = generalized_mass.head(n);
   m.generalized_stiffness = generalized_stiffness.head(n);
   m.damping_ratio = damping_ratio.head(n);
+  for (auto& k : m.geometric_stiffness) k = Eigen::MatrixXd(k.topLeftCorner(n, n));
   return m;
 }
 
@@ -37,6 +39,15 @@ void ModalModel::validate() const {
     if (!(damping_ratio(k) >= 0)) throw std::invalid_argument(id + "damping ratio must be >= 0");
     if (!std::isfinite(frequency_hz(k)) || !phi.col(k).allFinite()) throw std::invalid_argument(id + "non-finite data");
   }
+  if (!geometric_stiffness.empty() && static_cast<int>(geometric_stiffness.size()) != kLoadCases)
+    throw std::invalid_argument("modal model: " + std::to_string(geometric_stiffness.size()) + " geometric stiffness matrices, expected " + std::to_string(kLoadCases));
+  for (std::size_t c = 0; c < geometric_stiffness.size(); ++c) {
+    const Eigen::MatrixXd& k = geometric_stiffness[c];
+    const std::string id = std::string("geometric stiffness ") + kLoadCaseNames[c] + ": ";
+    if (k.rows() != n || k.cols() != n) throw std::invalid_argument(id + "is not " + std::to_string(n) + " x " + std::to_string(n));
+    if (!k.allFinite()) throw std::invalid_argument(id + "non-finite data");
+    if ((k - k.transpose()).cwiseAbs().maxCoeff() > 1e-12 * k.cwiseAbs().maxCoeff()) throw std::invalid_argument(id + "is not symmetric");
+  }
 }
 
 void writeModalModel(const ModalModel& m, const std::string& path) {
@@ -44,7 +55,7 @@ void writeModalModel(const ModalModel& m, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw FileError(path + ": cannot open for writing");
   out << std::setprecision(17);
-  out << "flexflight-modal 1\n";
+  out << "flexflight-modal " << (m.hasGeometricStiffness() ? 2 : 1) << "\n";
   out << "# FlexFlight modal model (docs/structure.md). SI units, body frame.\n";
   if (!m.title.empty()) out << "title " << m.title << "\n";
   out << "nodes " << m.nNodes() << "\n";
@@ -67,6 +78,18 @@ void writeModalModel(const ModalModel& m, const std::string& path) {
       out << "\n";
     }
   }
+  if (m.hasGeometricStiffness()) {
+    out << "geometric_stiffness " << m.nModes() << "\n";
+    out << "# k_G of the unit inertial load cases (docs/structure.md), n x n each\n";
+    for (int c = 0; c < kLoadCases; ++c) {
+      out << "case " << kLoadCaseNames[c] << "\n";
+      const Eigen::MatrixXd& k = m.geometric_stiffness[c];
+      for (int i = 0; i < k.rows(); ++i) {
+        for (int j = 0; j < k.cols(); ++j) out << (j ? " " : "") << k(i, j);
+        out << "\n";
+      }
+    }
+  }
   out << "end\n";
   if (!out) throw FileError(path + ": write failed");
 }
@@ -77,7 +100,8 @@ ModalModel readModalModel(const std::string& path) {
   auto t = in.next();
   if (t.size() != 2 || t[0] != "flexflight-modal")
     in.fail("not a FlexFlight modal model (first line must be 'flexflight-modal 1')");
-  if (t[1] != "1") in.fail("format version " + t[1] + " is not supported (this reader knows version 1)");
+  if (t[1] != "1" && t[1] != "2") in.fail("format version " + t[1] + " is not supported (this reader knows versions 1 and 2)");
+  const bool version2 = t[1] == "2";
   t = in.next();
   if (!t.empty() && t[0] == "title") {
     m.title = in.rest();
@@ -142,7 +166,24 @@ ModalModel readModalModel(const std::string& path) {
     }
   }
   t = in.next();
-  if (t.size() != 1 || t[0] != "end") in.fail("expected 'end' after the last mode");
+  if (version2) {
+    // Version 2: the geometric stiffness of the unit inertial load cases follows the modes.
+    in.expectKeyword(t, "geometric_stiffness", 2);
+    if (in.toInt(t[1], "geometric stiffness size") != n) in.fail("geometric_stiffness " + t[1] + " must equal the mode count " + std::to_string(n));
+    for (int c = 0; c < kLoadCases; ++c) {
+      t = in.next();
+      if (t.size() != 2 || t[0] != "case" || t[1] != kLoadCaseNames[c]) in.fail(std::string("expected 'case ") + kLoadCaseNames[c] + "'");
+      Eigen::MatrixXd k(n, n);
+      for (long i = 0; i < n; ++i) {
+        t = in.next();
+        in.expectCount(t, static_cast<std::size_t>(n), "geometric stiffness row");
+        for (long j = 0; j < n; ++j) k(i, j) = in.toDouble(t[j], "geometric stiffness value");
+      }
+      m.geometric_stiffness.push_back(k);
+    }
+    t = in.next();
+  }
+  if (t.size() != 1 || t[0] != "end") in.fail(version2 ? "expected 'end' after the geometric stiffness" : "expected 'end' after the last mode");
   try {
     m.validate();
   } catch (const std::invalid_argument& e) {

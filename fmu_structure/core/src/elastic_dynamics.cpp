@@ -99,6 +99,7 @@ void ElasticDynamics::updateCoefficients(const RigidMotion& m) const {
   A_.resize(n, 2 * n);
   Eigen::MatrixXd Ae = I_.G(m.w_dot) + I_.Ncf(m.w);
   Ae.diagonal() += I_.Ke;
+  if (I_.stiffening()) Ae += I_.kG(m.g - m.V_dot - m.w.cross(m.V), m.w_dot, m.w);
   Eigen::MatrixXd Ad = 2.0 * I_.G(m.w);
   Ad.diagonal() += I_.Ce;
   A_.leftCols(n) = Im * Ae;
@@ -176,15 +177,22 @@ void ElasticDynamics::step(double t, double h, const ElasticInputs& inputs) {
 ElasticLoads ElasticDynamics::elasticLoads(const RigidMotion& m, const Eigen::VectorXd& eta_ddot) const {
   ElasticLoads L;
   if (I_.n() == 0) return L;
-  const Eigen::Vector3d d = I_.S1 * eta, dd = I_.S1 * eta_dot, ddd = I_.S1 * eta_ddot;
-  // Elastic parts of p = m V - s~ w + S1 eta_dot and h = s~ V + J w + (S2 + X2) eta_dot, and of
-  // their rates; the loads are minus those terms (moved to the right-hand side of the rigid rows).
+  const Eigen::MatrixXd dS = I_.dsdeta(eta);
+  const Eigen::Vector3d d = I_.s(eta) - I_.s0, dd = dS * eta_dot, ddd = dS * eta_ddot;
+  // Elastic parts of p = m V - s~ w + ds/deta eta_dot and h = s~ V + J w + (S2 + X2 + K2) eta_dot,
+  // and of their rates; the loads are minus those terms (moved to the right-hand side of the rigid
+  // rows). With stiffening d/dt(ds/deta) eta_dot = -K1(eta_dot) eta_dot and
+  // d/dt(S2 + X2 + K2) eta_dot = K2(eta_dot) eta_dot (X2(eta_dot) eta_dot = 0).
   L.F = -(ddd + 2.0 * m.w.cross(dd) + m.w_dot.cross(d) + m.w.cross(m.w.cross(d)));
-  const Eigen::MatrixXd S2X2 = I_.S2 + I_.X2(eta);
+  const Eigen::MatrixXd S2X2 = I_.S2X2(eta);
   const Eigen::Matrix3d dJ = I_.dJ(eta);
   const Eigen::Vector3d p_el = m.w.cross(d) + dd;
   const Eigen::Vector3d h_el = d.cross(m.V) + dJ * m.w + S2X2 * eta_dot;
-  const Eigen::Vector3d hdot_el = dd.cross(m.V) + d.cross(m.V_dot) + I_.dJdot(eta, eta_dot) * m.w + dJ * m.w_dot + S2X2 * eta_ddot;
+  Eigen::Vector3d hdot_el = dd.cross(m.V) + d.cross(m.V_dot) + I_.dJdot(eta, eta_dot) * m.w + dJ * m.w_dot + S2X2 * eta_ddot;
+  if (I_.stiffening()) {
+    L.F += I_.K1(eta_dot) * eta_dot;
+    hdot_el += I_.K2(eta_dot) * eta_dot;
+  }
   // Plus the elastic part of the gravity moment s x g_b (s = sum m r is mass-weighted).
   L.M = -(hdot_el + m.V.cross(p_el) + m.w.cross(h_el)) + d.cross(m.g);
   return L;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "flexflight/structure/geometric_stiffness.hpp"
+
 namespace flexflight::structure {
 namespace {
 using SpMat = Eigen::SparseMatrix<double>;
@@ -209,6 +211,8 @@ ModalModel makeModalModel(const FeModel& fe, const ModalResult& r, double zeta, 
   m.damping_ratio = Eigen::VectorXd::Constant(r.omega2.size(), zeta);
   m.has_rotations = true;
   m.phi = r.phi;
+  // The geometric stiffness of the unit inertial load cases (stresses of the beams).
+  if (!fe.beams.empty() && r.phi.cols() > 0) m.geometric_stiffness = inertialGeometricStiffness(fe, r);
   m.validate();
   return m;
 }

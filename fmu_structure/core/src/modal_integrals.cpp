@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "flexflight/modal/geometry_frame.hpp"
+#include "flexflight/modal/load_cases.hpp"
+
 namespace flexflight::structure {
 
 ModalIntegrals::ModalIntegrals(const ModalModel& model, int n_modes, const Eigen::Vector3d& origin, double stiffness_scale)
@@ -43,6 +46,79 @@ ModalIntegrals::ModalIntegrals(const ModalModel& model, int n_modes, const Eigen
   Me = model.generalized_mass.head(n);
   Ke = stiffness_scale * model.generalized_stiffness.head(n);
   setDamping(model.damping_ratio.head(n));
+  if (model.hasGeometricStiffness()) {
+    modal::GeometryFrame frame;
+    frame.origin = origin;
+    KG = modal::geometricStiffnessInBodyFrame(model.truncated(n).geometric_stiffness, frame);
+  }
+}
+
+Eigen::MatrixXd ModalIntegrals::kG(const Eigen::Vector3d& a, const Eigen::Vector3d& w_dot, const Eigen::Vector3d& w) const {
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n_, n_);
+  if (KG.empty()) return k;
+  const auto c = modal::loadCoefficients(a, w_dot, w);
+  for (int i = 0; i < modal::kLoadCases; ++i)
+    if (c[i] != 0.0) k.noalias() += c[i] * KG[i];
+  return k;
+}
+
+Eigen::Vector3d ModalIntegrals::kappa(const Eigen::VectorXd& eta) const {
+  if (KG.empty()) return Eigen::Vector3d::Zero();
+  return Eigen::Vector3d(0.5 * eta.dot(KG[0] * eta), 0.5 * eta.dot(KG[1] * eta), 0.5 * eta.dot(KG[2] * eta));
+}
+
+Eigen::MatrixXd ModalIntegrals::K1(const Eigen::VectorXd& x) const {
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(3, n_);
+  if (!KG.empty())
+    for (int k = 0; k < 3; ++k) r.row(k) = (KG[k] * x).transpose();
+  return r;
+}
+
+Eigen::MatrixXd ModalIntegrals::K2(const Eigen::VectorXd& x) const {
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(3, n_);
+  if (!KG.empty())
+    for (int k = 0; k < 3; ++k) r.row(k) = (KG[3 + k] * x).transpose();
+  return r;
+}
+
+Eigen::Matrix3d ModalIntegrals::Kw(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+  if (KG.empty()) return r;
+  double c[6];
+  for (int j = 0; j < 6; ++j) c[j] = 0.5 * x.dot(KG[6 + j] * y);
+  r << c[0], 0.5 * c[3], 0.5 * c[4], 0.5 * c[3], c[1], 0.5 * c[5], 0.5 * c[4], 0.5 * c[5], c[2];
+  return r;
+}
+
+Eigen::MatrixXd ModalIntegrals::dsdeta(const Eigen::VectorXd& eta) const { return KG.empty() ? S1 : Eigen::MatrixXd(S1 - K1(eta)); }
+
+Eigen::MatrixXd ModalIntegrals::S2X2(const Eigen::VectorXd& eta) const {
+  Eigen::MatrixXd r = S2 + X2(eta);
+  if (!KG.empty()) r += K2(eta);
+  return r;
+}
+
+Eigen::MatrixXd ModalIntegrals::massMatrix(const Eigen::VectorXd& eta) const {
+  const int n = n_;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(6 + n, 6 + n);
+  const Eigen::Matrix3d st = skew(s(eta));
+  const Eigen::MatrixXd S2X2e = S2X2(eta), dS = dsdeta(eta);
+  M.topLeftCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  M.block<3, 3>(0, 3) = -st;
+  M.block<3, 3>(3, 0) = st;
+  M.block<3, 3>(3, 3) = J(eta);
+  M.block(0, 6, 3, n) = dS;
+  M.block(6, 0, n, 3) = dS.transpose();
+  M.block(3, 6, 3, n) = S2X2e;
+  M.block(6, 3, n, 3) = S2X2e.transpose();
+  M.bottomRightCorner(n, n).diagonal() = Me;
+  return M;
+}
+
+double ModalIntegrals::couplingEnergy(const Eigen::Vector3d& V, const Eigen::Vector3d& w, const Eigen::VectorXd& eta,
+                                      const Eigen::VectorXd& eta_dot) const {
+  const Eigen::Vector3d d = s(eta) - s0;
+  return V.dot(w.cross(d)) + 0.5 * w.dot(dJ(eta) * w) + V.dot(dsdeta(eta) * eta_dot) + w.dot(S2X2(eta) * eta_dot);
 }
 
 void ModalIntegrals::setDamping(const Eigen::VectorXd& zeta) {
@@ -62,7 +138,7 @@ Eigen::Matrix3d ModalIntegrals::dJ(const Eigen::VectorXd& eta) const {
       Pe(a, b) = P[3 * a + b].dot(eta);
       Ne(a, b) = eta.dot(N[3 * a + b] * eta);
     }
-  return -(Pe + Pe.transpose()) + (2.0 * Pe.trace() + Ne.trace()) * Eigen::Matrix3d::Identity() - Ne;
+  return -(Pe + Pe.transpose()) + (2.0 * Pe.trace() + Ne.trace()) * Eigen::Matrix3d::Identity() - Ne - 2.0 * Kw(eta, eta);
 }
 
 Eigen::Matrix3d ModalIntegrals::dJdot(const Eigen::VectorXd& eta, const Eigen::VectorXd& eta_dot) const {
@@ -72,7 +148,7 @@ Eigen::Matrix3d ModalIntegrals::dJdot(const Eigen::VectorXd& eta, const Eigen::V
       Pd(a, b) = P[3 * a + b].dot(eta_dot);
       Nd(a, b) = eta_dot.dot(N[3 * a + b] * eta) + eta.dot(N[3 * a + b] * eta_dot);
     }
-  return -(Pd + Pd.transpose()) + (2.0 * Pd.trace() + Nd.trace()) * Eigen::Matrix3d::Identity() - Nd;
+  return -(Pd + Pd.transpose()) + (2.0 * Pd.trace() + Nd.trace()) * Eigen::Matrix3d::Identity() - Nd - 4.0 * Kw(eta, eta_dot);
 }
 
 Eigen::MatrixXd ModalIntegrals::G(const Eigen::Vector3d& w) const { return w.x() * H[0] + w.y() * H[1] + w.z() * H[2]; }

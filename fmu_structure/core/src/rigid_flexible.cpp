@@ -28,22 +28,7 @@ RigidFlexibleSolver::RigidFlexibleSolver(const ModalIntegrals& integrals, RigidC
   }
 }
 
-Eigen::MatrixXd RigidFlexibleSolver::massMatrix(const Eigen::VectorXd& eta) const {
-  const int n = I_.n();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(6 + n, 6 + n);
-  const Eigen::Matrix3d st = skew(I_.s(eta));
-  const Eigen::MatrixXd S2X2 = I_.S2 + I_.X2(eta);
-  M.topLeftCorner<3, 3>() = I_.mass * Eigen::Matrix3d::Identity();
-  M.block<3, 3>(0, 3) = -st;
-  M.block<3, 3>(3, 0) = st;
-  M.block<3, 3>(3, 3) = I_.J(eta);
-  M.block(0, 6, 3, n) = I_.S1;
-  M.block(6, 0, n, 3) = I_.S1.transpose();
-  M.block(3, 6, 3, n) = S2X2;
-  M.block(6, 3, n, 3) = S2X2.transpose();
-  M.bottomRightCorner(n, n).diagonal() = I_.Me;
-  return M;
-}
+Eigen::MatrixXd RigidFlexibleSolver::massMatrix(const Eigen::VectorXd& eta) const { return I_.massMatrix(eta); }
 
 void RigidFlexibleSolver::accelerations(const RigidFlexibleState& s, Eigen::Vector3d& V_dot, Eigen::Vector3d& w_dot,
                                         Eigen::VectorXd& eta_ddot) const {
@@ -53,14 +38,15 @@ void RigidFlexibleSolver::accelerations(const RigidFlexibleState& s, Eigen::Vect
   const Eigen::Vector3d& V = s.V;
   const Eigen::Vector3d& w = s.w;
   const Eigen::Vector3d gb = s.q.conjugate() * g_;
-  const Eigen::Vector3d sv = I_.s(eta), s1d = I_.S1 * ed;
-  const Eigen::MatrixXd S2X2 = I_.S2 + I_.X2(eta);
+  const Eigen::MatrixXd dS = I_.dsdeta(eta);
+  const Eigen::Vector3d sv = I_.s(eta), s1d = dS * ed;  // s(eta) and its rate
+  const Eigen::MatrixXd S2X2 = I_.S2X2(eta);
   // Momenta.
   const Eigen::Vector3d p = I_.mass * V - sv.cross(w) + s1d;
   const Eigen::Vector3d h = sv.cross(V) + I_.J(eta) * w + S2X2 * ed;
   // Loads: gravity (distributed) plus external.
   Eigen::Vector3d F = I_.mass * gb, M = sv.cross(gb);
-  Vec Q = I_.S1.transpose() * gb;
+  Vec Q = dS.transpose() * gb;
   if (external) {
     Eigen::Vector3d Fe = Eigen::Vector3d::Zero(), Me = Eigen::Vector3d::Zero();
     Vec Qe = Vec::Zero(n);
@@ -71,12 +57,22 @@ void RigidFlexibleSolver::accelerations(const RigidFlexibleState& s, Eigen::Vect
   }
   // f = loads - dM_G/dt q + [0; 0; dT/deta] - [w~ p; V~ p + w~ h; 0] - [0; 0; C eta_dot + K eta].
   Vec f(6 + n);
-  // dM_G/dt q, with s_dot = S1 eta_dot, dJ/dt, X2(eta_dot) (X2(eta_dot) eta_dot = 0).
-  const Eigen::Vector3d MdotV = w.cross(s1d);                                  // -(S1 eta_dot)~ w
-  const Eigen::Vector3d Mdotw = s1d.cross(V) + I_.dJdot(eta, ed) * w;          // (S1 eta_dot)~ V + J_dot w
-  const Vec Mdote = I_.G(w) * ed;                                              // X2(eta_dot)^T w
-  // dT/deta = -S1^T w~ V - c(w) - N(w) eta - G(w) eta_dot.
-  const Vec dTde = -I_.S1.transpose() * w.cross(V) - I_.ccf(w) - I_.Ncf(w) * eta - I_.G(w) * ed;
+  // dM_G/dt q, with s_dot = ds/deta eta_dot, dJ/dt, X2(eta_dot) (X2(eta_dot) eta_dot = 0).
+  Eigen::Vector3d MdotV = w.cross(s1d);                                  // -s_dot~ w
+  Eigen::Vector3d Mdotw = s1d.cross(V) + I_.dJdot(eta, ed) * w;          // s_dot~ V + J_dot w
+  Vec Mdote = I_.G(w) * ed;                                              // X2(eta_dot)^T w
+  // dT/deta = -(ds/deta)^T w~ V - c(w) - N(w) eta - G(w) eta_dot.
+  Vec dTde = -dS.transpose() * w.cross(V) - I_.ccf(w) - I_.Ncf(w) * eta - I_.G(w) * ed;
+  if (I_.stiffening()) {
+    // The rates of ds/deta = S1 - K1(eta) and of K2(eta), and the eta-derivatives of the terms of T
+    // in K1, K2, Kw (docs/theory.md, "Geometric stiffening").
+    const Eigen::MatrixXd K1d = I_.K1(ed), K2d = I_.K2(ed);
+    MdotV -= K1d * ed;
+    Mdotw += K2d * ed;
+    Mdote += -K1d.transpose() * V + K2d.transpose() * w;
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    dTde += -I_.kG(zero, zero, w) * eta - I_.kG(V, zero, zero) * ed + I_.kG(zero, w, zero) * ed;
+  }
   f.head<3>() = F - MdotV - w.cross(p);
   f.segment<3>(3) = M - Mdotw - V.cross(p) - w.cross(h);
   f.tail(n) = Q - Mdote + dTde - I_.Ce.cwiseProduct(ed) - I_.Ke.cwiseProduct(eta);

@@ -222,7 +222,8 @@ TEST(StructureFmu, StateRoundTripIsBitwise) {
 TEST(StructureFmu, GeometryOriginAndAxesMapTheFileToBodyAxes) {
   // The pendulum written in a geometry frame with body x = geo z, y = geo x, z = geo y and O_b at
   // o: r_geo = A^T r_b + o, shapes A^T phi_b, inertias A^T J A. With geometry.origin = o and
-  // geometry.axes = "+z +x +y" the FMU must see the packaged (body-frame) model again.
+  // geometry.axes = "+z +x +y" the FMU must see the packaged (body-frame) model again. (The
+  // geometric stiffness is left out here: its mapping is checked in stiffening_tests.cpp.)
   const std::string res = std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal";
   st::ModalModel geo = st::readModalModel(res);
   Eigen::Matrix3d A;
@@ -233,6 +234,7 @@ TEST(StructureFmu, GeometryOriginAndAxesMapTheFileToBodyAxes) {
     for (int r = 0; r < 2; ++r) geo.phi.middleRows<3>(6 * i + 3 * r) = A.transpose() * geo.phi.middleRows<3>(6 * i + 3 * r);
     geo.masses[i].J = A.transpose() * geo.masses[i].J * A;
   }
+  geo.geometric_stiffness.clear();
   const std::string path = ::testing::TempDir() + "/ffs_pendulum_geo.modal";
   st::writeModalModel(geo, path);
   auto run = [](Fmu& fmu) {
@@ -246,6 +248,7 @@ TEST(StructureFmu, GeometryOriginAndAxesMapTheFileToBodyAxes) {
   };
   Fmu body, mapped;
   ASSERT_EQ(body.enter(), fmi2OK);
+  ASSERT_EQ(body.setBool(vr::geometric_stiffening, false), fmi2OK);
   run(body);
   ASSERT_EQ(mapped.enter(), fmi2OK);
   ASSERT_EQ(mapped.setString(vr::model_file, path), fmi2OK);
@@ -260,6 +263,79 @@ TEST(StructureFmu, GeometryOriginAndAxesMapTheFileToBodyAxes) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-9 * scale) << "output " << i;
   EXPECT_GT(std::abs(body.real(vr::monitor_1_dz)), 1e-4);
   EXPECT_GT(std::abs(body.real(vr::M_el_y)), 1e-3);
+}
+
+namespace {
+int count(const Log& log, const std::string& s) {
+  int n = 0;
+  for (const auto& m : log.messages) n += m.find(s) != std::string::npos;
+  return n;
+}
+}  // namespace
+
+TEST(StructureFmu, GeometricStiffeningSwitchAndVersionOneFiles) {
+  // The packaged pendulum.modal (format 2) stiffens by default; geometric_stiffening = false is
+  // the paper's linear model, and a format 1 file runs like it, saying so once.
+  const std::string res = std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal";
+  st::ModalModel v1 = st::readModalModel(res);
+  ASSERT_TRUE(v1.hasGeometricStiffness());
+  v1.geometric_stiffness.clear();
+  const std::string v1path = ::testing::TempDir() + "/ffs_pendulum_v1.modal";
+  st::writeModalModel(v1, v1path);
+  auto run = [](Fmu& fmu, const std::string& file, bool stiffening) {
+    EXPECT_EQ(fmu.enter(), fmi2OK);
+    if (!file.empty()) {
+      EXPECT_EQ(fmu.setString(vr::model_file, file), fmi2OK);
+    }
+    EXPECT_EQ(fmu.setBool(vr::geometric_stiffening, stiffening), fmi2OK);
+    EXPECT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    EXPECT_EQ(fmu.setReal(vr::q, -4.0), fmi2OK);  // spinning about the hinge: centrifugal tension
+    for (int s = 0; s < 200; ++s) EXPECT_EQ(fmu.step(s * 1e-3, 1e-3), fmi2OK);
+    return fmu.outputs();
+  };
+  Fmu on, off, old;
+  const std::vector<double> a = run(on, "", true), b = run(off, "", false), c = run(old, v1path, true);
+  EXPECT_EQ(c, b);  // bitwise: the same linear model
+  const std::size_t e1 = 0;
+  EXPECT_GT(std::abs(a[e1] - b[e1]), 1e-3 * std::abs(b[e1]));  // stiffening changes eta_1
+  EXPECT_LT(std::abs(a[e1]), std::abs(b[e1]));                 // and reduces it
+  EXPECT_EQ(count(old.log, "has no geometric stiffness (format version 1)"), 1) << old.log.all();
+  EXPECT_EQ(count(on.log, "has no geometric stiffness"), 0) << on.log.all();
+}
+
+TEST(StructureFmu, WarnsOnceOutsideTheRangeOfValidity) {
+  // The soft bar (stiffness_scale 1e-3, first frequency 0.27 Hz = 1.71 rad/s) spun at 4 rad/s
+  // about the hinge without stiffening: K + N(omega) is not positive definite (mode 1). A large
+  // generalized force bends it beyond 10 % of its 1.8 m.
+  {
+    Fmu fmu;
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::stiffness_scale, 1e-3), fmi2OK);
+    ASSERT_EQ(fmu.setBool(vr::geometric_stiffening, false), fmi2OK);
+    ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    ASSERT_EQ(fmu.setReal(vr::q, 4.0), fmi2OK);
+    for (int s = 0; s < 20; ++s) ASSERT_EQ(fmu.step(s * 1e-3, 1e-3), fmi2OK);
+    EXPECT_EQ(count(fmu.log, "is not positive definite"), 1) << fmu.log.all();
+    EXPECT_TRUE(fmu.log.contains("t = 0.001000 s: the effective modal stiffness")) << fmu.log.all();
+    EXPECT_TRUE(fmu.log.contains("mostly mode 1)")) << fmu.log.all();
+    EXPECT_TRUE(fmu.log.contains("(geometric stiffening is off)")) << fmu.log.all();
+  }
+  {
+    // With stiffening the same spin is fine (net stiffening of mode 1).
+    Fmu fmu;
+    ASSERT_EQ(fmu.enter(), fmi2OK);
+    ASSERT_EQ(fmu.setReal(vr::stiffness_scale, 1e-3), fmi2OK);
+    ASSERT_EQ(fmu.exit(), fmi2OK) << fmu.log.all();
+    ASSERT_EQ(fmu.setReal(vr::q, 4.0), fmi2OK);
+    for (int s = 0; s < 20; ++s) ASSERT_EQ(fmu.step(s * 1e-3, 1e-3), fmi2OK);
+    EXPECT_EQ(count(fmu.log, "is not positive definite"), 0) << fmu.log.all();
+  }
+  Fmu fmu;
+  fmu.init();
+  ASSERT_EQ(fmu.setReal(vr::Q_1, 600.0), fmi2OK);  // static eta_1 = Q / K_1: tip about 0.4 m
+  for (int s = 0; s < 200; ++s) ASSERT_EQ(fmu.step(s * 1e-3, 1e-3), fmi2OK);
+  EXPECT_EQ(count(fmu.log, "beyond the small-deformation range"), 1) << fmu.log.all();
+  EXPECT_TRUE(fmu.log.contains("of the structure's size 1.800000 m")) << fmu.log.all();
 }
 
 TEST(StructureFmu, BadInputsGiveErrorsWithMessages) {

@@ -3,13 +3,13 @@
 // coupling, h = 1 ms, 4 modes, 1.5 s) against the monolithic rigid-flexible solver of
 // fmu_structure/core run here on the same modal model with the same modes and step.
 //
-// Energy: the FMUs' split energies do not add up to the total. flight.kinetic_energy is
-// 1/2 omega^T J0 omega and flight.potential_energy -g_b.s0 (rigid part), structure.kinetic_energy
-// 1/2 eta_dot^T M_e eta_dot and strain_energy 1/2 eta^T K_e eta; missing are the coupling terms
-// omega^T (S2 + X2(eta)) eta_dot + 1/2 omega^T dJ(eta) omega of T and -g_b.S1 eta of U_g. So the
-// total is computed with the oracle's formula (RigidFlexibleSolver::massMatrix, K_e, s(eta)) from
-// the co-simulated states in the CSV: eta, eta_dot (structure), omega and g_body (flight);
-// O_b is the fixed hinge, so -m g.R = 0.
+// Energy: the sum of the FMUs' own outputs, flight.kinetic_energy (1/2 omega^T J0 omega) +
+// flight.potential_energy (-g_b.s0) + structure.kinetic_energy (1/2 eta_dot^T M_e eta_dot) +
+// strain_energy + coupling_energy (the rigid-elastic cross terms of T) + gravity_energy
+// (-g_b.(s(eta) - s0)), is the vehicle's T + U + U_g; the test also checks it against the
+// oracle's formula (massMatrix, K_e, s(eta)) applied to the co-simulated states. O_b is the
+// fixed hinge, so -m g.R = 0. Both FMUs and the oracle include geometric stiffening (the
+// packaged pendulum.modal has the geometric stiffness, format 2).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -163,6 +163,7 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
                     cGz = csv.column("flight.g_body.z");
   const std::size_t cTflight = csv.column("flight.kinetic_energy"), cUgFlight = csv.column("flight.potential_energy");
   const std::size_t cUel = csv.column("structure.strain_energy"), cTel = csv.column("structure.kinetic_energy");
+  const std::size_t cTc = csv.column("structure.coupling_energy"), cUgEl = csv.column("structure.gravity_energy");
   const std::size_t cTheta = csv.column("flight.theta");
   std::size_t cEta[kModes], cEtaDot[kModes];
   for (int k = 0; k < kModes; ++k) {
@@ -171,7 +172,7 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
   }
 
   double maxTip = 0, maxDiff = 0, tAtMaxDiff = 0, maxDiffFine = 0, maxDiffOracles = 0, maxTheta = 0;
-  double maxT = 0, maxE = 0, maxSplitE = 0, maxOutOfPlane = 0;
+  double maxT = 0, maxE = 0, maxSplitE = 0, maxFormulaDiff = 0, maxOutOfPlane = 0;
   for (std::size_t k = 0; k < csv.rows.size(); ++k) {
     const auto& row = csv.rows[k];
     ASSERT_NEAR(row[cT], same.t[k], 1e-12);
@@ -185,7 +186,7 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
     maxDiffOracles = std::max(maxDiffOracles, std::fabs(same.tip[k] - fine.tip[k]));
     if (std::fabs(fine.theta[k]) < 1.5) maxTheta = std::max(maxTheta, std::fabs(row[cTheta] - fine.theta[k]));
 
-    // Energy of the co-simulated state with the oracle's formula.
+    // Energy: the FMUs' outputs, and the oracle's formula on the co-simulated state.
     Eigen::VectorXd eta(kModes), etaDot(kModes);
     for (int m = 0; m < kModes; ++m) {
       eta(m) = row[cEta[m]];
@@ -198,8 +199,10 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
     const double T = 0.5 * q.dot(formula.massMatrix(eta) * q);
     const double U = 0.5 * eta.dot(I.Ke.cwiseProduct(eta));
     const double U_g = -g_b.dot(I.s(eta));
+    const double E = row[cTflight] + row[cUgFlight] + row[cUel] + row[cTel] + row[cTc] + row[cUgEl];
     maxT = std::max(maxT, T);
-    maxE = std::max(maxE, std::fabs(T + U + U_g));
+    maxE = std::max(maxE, std::fabs(E));
+    maxFormulaDiff = std::max(maxFormulaDiff, std::fabs(E - (T + U + U_g)));
     maxSplitE = std::max(maxSplitE, std::fabs(row[cTflight] + row[cUgFlight] + row[cUel] + row[cTel]));
     maxOutOfPlane = std::max({maxOutOfPlane, std::fabs(row[cP]), std::fabs(row[cR]), std::fabs(g_b.y())});
   }
@@ -213,8 +216,9 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
   std::printf("  max |master - oracle 0.1 ms| %.3e mm (%.3e of the peak); the two oracles differ by %.3e mm\n",
               1e3 * maxDiffFine, maxDiffFine / maxTip, 1e3 * maxDiffOracles);
   std::printf("  max |theta - theta_oracle 0.1 ms| %.3e rad (|theta| < 1.5 rad)\n", maxTheta);
-  std::printf("  max T %.6f J, max |T + U + U_g| %.3e J = %.3e max T (split FMU energies alone: %.3e max T)\n", maxT,
-              maxE, maxE / maxT, maxSplitE / maxT);
+  std::printf("  max T %.6f J, max |sum of the FMUs' energy outputs| %.3e J = %.3e max T (without coupling_energy and "
+              "gravity_energy: %.3e max T; outputs - formula: %.3e J)\n",
+              maxT, maxE, maxE / maxT, maxSplitE / maxT, maxFormulaDiff);
   std::printf("  iterations per step %.4g (max %.0f), wall time %.3f s, out of plane max %.1e\n", run.iterationsPerStep,
               run.maxIterations, run.wallSeconds, maxOutOfPlane);
 
@@ -228,6 +232,8 @@ TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
   EXPECT_LE(maxDiffFine, 2e-6 * maxTip);
   EXPECT_LE(maxTheta, 5e-9);
   EXPECT_LE(maxE, 3e-7 * maxT);
+  EXPECT_LE(maxFormulaDiff, 1e-12 * maxT);     // the outputs are the vehicle's energy
+  EXPECT_GT(maxSplitE, 1e3 * maxE);           // and the cross terms are needed for that
   // The case is not trivial: the bar swung through the vertical (max T near m g L / 2 = 10.99 J)
   // and bent by millimetres; it stays in the x-z plane.
   EXPECT_GT(maxT, 10.5);

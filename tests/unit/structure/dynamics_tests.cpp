@@ -24,7 +24,9 @@ ModalModel freeFreeModel(MassLumping lumping, int n_modes = 6) {
   const BeamProps p;
   FeModel m = makeBeam(p, 20, BeamTheory::EulerBernoulli, Eigen::Vector3d(1, 0.3, -0.2), Eigen::Vector3d(0, 0, 1));
   m.mass_lumping = lumping;
-  return makeModalModel(m, modalAnalysis(m, {n_modes}));
+  ModalModel mm = makeModalModel(m, modalAnalysis(m, {n_modes}));
+  mm.geometric_stiffness.clear();  // the paper's linear model (geometric stiffening: stiffening_tests.cpp)
+  return mm;
 }
 
 Eigen::Vector3d centreOfMass(const ModalModel& m) {
@@ -56,7 +58,9 @@ ModalModel pendulumModel(int n_modes) {
   const FeInput in = readFeInput(FLEXFLIGHT_SOURCE_DIR "/examples/pendulum/pendulum.fe");
   FeInput fi = in;
   fi.modal.n_modes = n_modes;
-  return modesOf(fi);
+  ModalModel mm = modesOf(fi);
+  mm.geometric_stiffness.clear();  // the paper's linear model (geometric stiffening: stiffening_tests.cpp)
+  return mm;
 }
 
 // A one-mode model: unit modal mass, omega = 2 pi f.

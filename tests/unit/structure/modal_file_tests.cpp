@@ -30,7 +30,9 @@ ModalModel cantileverModel(int n_modes = 4) {
   const BeamProps p;
   FeModel m = makeBeam(p, 10);
   m.clamp(0);
-  return makeModalModel(m, modalAnalysis(m, {n_modes}), 0.02, "test cantilever");
+  ModalModel mm = makeModalModel(m, modalAnalysis(m, {n_modes}), 0.02, "test cantilever");
+  mm.geometric_stiffness.clear();  // format version 1 (version 2: stiffening_tests.cpp)
+  return mm;
 }
 
 // The error names the file and line and says what is wrong.
@@ -94,7 +96,7 @@ TEST(ModalFile, BadFilesNameFileAndLine) {
     writeText(path, t);
     return path;
   };
-  expectFileError(variant("v2.modal", "flexflight-modal 1", "flexflight-modal 2"), 1, "version 2");
+  expectFileError(variant("v3.modal", "flexflight-modal 1", "flexflight-modal 3"), 1, "version 3");
   // Line 5 is the first node line (after header, comment, title, 'nodes').
   expectFileError(variant("badnum.modal", "\n1 0 0 0\n", "\n1 0 zero 0\n"), 5, "bad number 'zero'");
   expectFileError(variant("shortnode.modal", "\n1 0 0 0\n", "\n1 0 0\n"), 5, "node line");

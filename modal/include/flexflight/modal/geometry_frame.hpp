@@ -29,7 +29,14 @@ Eigen::Matrix3d parseAxes(const std::string& axes);
 GeometryFrame makeGeometryFrame(const Eigen::Vector3d& origin, const std::string& axes);
 
 // The model in body axes about O_b: nodes as points; mode-shape translations and rotations as
-// vectors; rotary inertias A J A^T. Frequencies and generalized masses are frame-independent.
+// vectors; rotary inertias A J A^T; geometric stiffness of the load cases as below. Frequencies
+// and generalized masses are frame-independent.
 ModalModel toBodyFrame(const ModalModel& m, const GeometryFrame& frame);
+
+// The k_G,k of the load cases (load_cases.hpp) defined in the geometry frame about its origin,
+// recombined for load cases in body axes about O_b: a body case with a, w_dot, w w^T is, in the
+// geometry frame, a_g = A^T a + w_dot_g x o + (W_g - tr(W_g) I) o, w_dot_g = A^T w_dot,
+// W_g = A^T (w w^T) A (the uniform part of -w_dot x rho - w x (w x rho) with rho = r - o).
+std::vector<Eigen::MatrixXd> geometricStiffnessInBodyFrame(const std::vector<Eigen::MatrixXd>& kG, const GeometryFrame& frame);
 
 }  // namespace flexflight::modal

@@ -32,17 +32,23 @@ struct ModalModel {
   Eigen::VectorXd damping_ratio;          // zeta_k
   bool has_rotations = false;
   Eigen::MatrixXd phi;                    // 6 N x n: ux uy uz rx ry rz per node (rotations 0 if absent)
+  // Modal geometric stiffness k_G,k of the kLoadCases unit inertial load cases (load_cases.hpp),
+  // n x n and symmetric each, in the file's axes about its origin. Empty: the file has none
+  // (format version 1), the modal dynamics runs without geometric stiffening.
+  std::vector<Eigen::MatrixXd> geometric_stiffness;
 
   int nNodes() const { return static_cast<int>(nodes.size()); }
   int nModes() const { return static_cast<int>(phi.cols()); }
   bool hasMasses() const { return !masses.empty(); }
+  bool hasGeometricStiffness() const { return !geometric_stiffness.empty(); }
   // Keeps the first n modes.
   ModalModel truncated(int n) const;
   // Throws std::invalid_argument naming what is inconsistent.
   void validate() const;
 };
 
+// Writes format version 2 when the model has geometric stiffness, else version 1.
 void writeModalModel(const ModalModel& m, const std::string& path);
-ModalModel readModalModel(const std::string& path);  // throws FileError "file:line: ..."
+ModalModel readModalModel(const std::string& path);  // versions 1 and 2; throws FileError "file:line: ..."
 
 }  // namespace flexflight::modal

@@ -1,6 +1,8 @@
 // Elastic rows of the rigid-flexible equations with the rigid motion given (the structure FMU):
-//   M_e eta_ddot + (C_e + 2 G(w)) eta_dot + (K_e + G(w_dot) + N(w)) eta
+//   M_e eta_ddot + (C_e + 2 G(w)) eta_dot + (K_e + G(w_dot) + N(w) + k_G(t)) eta
 //       = Q + S1^T (g_b - V_dot - w~ V) - S2^T w_dot - c(w)
+// with the geometric stiffness k_G(t) = sum_k c_k(t) k_G,k of the inertial load (when the modal
+// model has it, docs/theory.md "Geometric stiffening")
 // integrated over a step by classical RK4 (ARKODE ERKStep, fixed sub-steps) or CVODE BDF.
 // Also the elastic inertial loads on the rigid body (the eta terms of the rigid rows).
 #pragma once
@@ -53,6 +55,10 @@ class ElasticDynamics {
   ElasticLoads elasticLoads(const RigidMotion& m, const Eigen::VectorXd& eta_ddot) const;
   double strainEnergy() const { return 0.5 * eta.dot(I_.Ke.cwiseProduct(eta)); }
   double kineticEnergy() const { return 0.5 * eta_dot.dot(I_.Me.cwiseProduct(eta_dot)); }
+  // The rigid-elastic cross terms of the kinetic energy (ModalIntegrals::couplingEnergy) and the
+  // elastic part of the gravity potential, -g_b.(s(eta) - s0), at the rigid motion m.
+  double couplingEnergy(const RigidMotion& m) const { return I_.couplingEnergy(m.V, m.w, eta, eta_dot); }
+  double gravityEnergy(const RigidMotion& m) const { return -m.g.dot(I_.s(eta) - I_.s0); }
   const ModalIntegrals& integrals() const { return I_; }
   long rhsEvaluations() const { return nRhs_; }
 

@@ -38,7 +38,8 @@ struct ModalResult {
 
 ModalResult modalAnalysis(const FeModel& model, const ModalOptions& options);
 
-// Modal model of an FE model's modal analysis (nodal lumped masses from the FE model).
+// Modal model of an FE model's modal analysis: nodal lumped masses from the FE model, and the
+// geometric stiffness of the unit inertial load cases (geometric_stiffness.hpp) of its beams.
 ModalModel makeModalModel(const FeModel& fe, const ModalResult& modes, double damping_ratio = 0.0,
                           const std::string& title = "");
 
