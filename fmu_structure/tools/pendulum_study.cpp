@@ -54,14 +54,17 @@ Result run(const st::ModalModel& all, int n, double h, double t_end, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: flexflight_pendulum_study PENDULUM.fe OUTDIR\n";
+  const bool linear = argc == 4 && std::string(argv[3]) == "--linear";
+  if (argc != 3 && !linear) {
+    std::cerr << "usage: flexflight_pendulum_study PENDULUM.fe OUTDIR [--linear]\n"
+                 "  --linear: without geometric stiffening (the paper's linear modal model)\n";
     return 2;
   }
   try {
     st::FeInput in = st::readFeInput(argv[1]);
     in.modal.n_modes = 8;
-    const st::ModalModel all = st::modesOf(in);
+    st::ModalModel all = st::modesOf(in);
+    if (linear) all.geometric_stiffness.clear();
     const std::string dir = argv[2];
     const std::vector<double> report = {0.3, 0.6, 0.9, 1.2, 1.5};
     std::printf("| modes | h (s) | tip w at 0.3 s (mm) | 0.6 s | 0.9 s | 1.2 s | 1.5 s | max abs(T+U+U_g) / max T |\n");

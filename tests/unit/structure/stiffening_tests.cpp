@@ -118,16 +118,17 @@ TEST(GeometricStiffness, CantileverUnderAxialLoadMatchesTensionAndEulerBuckling)
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(ism.asDiagonal() * K * ism.asDiagonal());
     return std::sqrt(std::max(0.0, es.eigenvalues()(0)));
   };
-  // Tension 10 EI / L^2 (the analytic frequency is 43 % above the unloaded one).
+  // Tension 10 EI / L^2 (the analytic frequency is twice the unloaded one).
   const double T = 10 * EI / (L * L), wT = cantileverOmegaUnderTension(EI, rhoA, L, T);
   const double w0 = cantileverOmegaUnderTension(EI, rhoA, L, 0.0);
   std::printf(
       "cantilever: P_cr %.6f N (Euler %.6f, %.2e); omega1 at T = 10 EI/L^2: %.5f rad/s (analytic %.5f, %.2e), "
       "unloaded %.5f (analytic %.5f); at -0.999 P_cr: %.4f\n",
       Pcr, PcrEuler, Pcr / PcrEuler - 1, omega1(T), wT, omega1(T) / wT - 1, omega1(0), w0, omega1(-0.999 * Pcr));
-  EXPECT_NEAR(Pcr, PcrEuler, 1e-2 * PcrEuler);
-  EXPECT_NEAR(omega1(T), wT, 1e-2 * wT);
-  EXPECT_GT(wT, 1.3 * w0);  // the load matters
+  // Issue 13 asks for 1 %; measured 3e-4 and 1.5e-4.
+  EXPECT_NEAR(Pcr, PcrEuler, 1e-3 * PcrEuler);
+  EXPECT_NEAR(omega1(T), wT, 1e-3 * wT);
+  EXPECT_GT(wT, 1.9 * w0);  // the load matters
   // The frequency falls to zero at the buckling load.
   EXPECT_LT(omega1(-0.999 * Pcr), 0.05 * w0);
   EXPECT_GT(omega1(-0.9 * Pcr), 0.2 * w0);
@@ -363,9 +364,9 @@ TEST(RigidFlexible, StiffenedFreeFloatingEnergyAndMomentumConserved) {
   std::printf("tumbling soft beam: max |eta| %.4g, energy drift %.3e, |dP| %.3e, |dH| %.3e\n", maxEta,
               std::abs(s.energy().total() - E0) / E0, (P1 - P0).norm() / P0.norm(), (H1 - H0).norm() / H0.norm());
   EXPECT_GT(maxEta, 1e-3);
-  EXPECT_LT(std::abs(s.energy().total() - E0), 1e-8 * E0);
-  EXPECT_LT((P1 - P0).norm(), 1e-9 * P0.norm());
-  EXPECT_LT((H1 - H0).norm(), 1e-9 * H0.norm());
+  EXPECT_LT(std::abs(s.energy().total() - E0), 1e-12 * E0);
+  EXPECT_LT((P1 - P0).norm(), 1e-12 * P0.norm());
+  EXPECT_LT((H1 - H0).norm(), 1e-12 * H0.norm());
 }
 
 TEST(FlexiblePendulum, SoftBarStaysBoundedWithStiffening) {
@@ -401,7 +402,7 @@ TEST(FlexiblePendulum, SoftBarStaysBoundedWithStiffening) {
   // Bounded (at 35 % of the length: far outside the small-deformation range, no accuracy is
   // promised) and energy-conserving; the linear model runs away (shown, not a feature).
   EXPECT_LT(tipMax[1], 1.0);
-  EXPECT_LT(relE[1], 1e-4);
+  EXPECT_LT(relE[1], 1e-11);  // issue 13: 1e-4; measured 8e-13
   EXPECT_GT(tipMax[0], 4 * tipMax[1]);
 }
 
@@ -457,6 +458,7 @@ TEST(SpinUpBeam, StiffeningKeepsTheTipBoundedAboveTheFirstFrequency) {
       "without: %.3g m, diverged (> 100 m) at t = %.2f s\n",
       tipMax[1], tipLate[1], tipMax[0], tDiverge);
   EXPECT_LT(tipMax[1], 1.0);
-  EXPECT_GT(tipMax[1], 0.01);
+  EXPECT_GT(tipMax[1], 0.1);
+  EXPECT_LT(tipLate[1], 0.02);  // at the steady rate the beam rides out a small oscillation
   EXPECT_TRUE(std::isnan(tipMax[0]) || tipMax[0] > 100);  // shown, not a feature
 }
