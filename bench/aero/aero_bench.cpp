@@ -1,6 +1,8 @@
 // Timed driver: cost of one dual-time inner iteration (residual, second order with
 // least-squares gradients and Venkatakrishnan limiter, Roe flux, plus one LU-SGS forward and
-// backward sweep) per cell and per node, for 1 and 2 threads; memory per cell.
+// backward sweep) per cell and per node, for 1 and 2 threads; memory per cell; on a moving
+// grid, the cost of a physical step split into metrics/GCL (setNextPositions: metrics, volumes,
+// least-squares matrices, swept volumes; setNextRigidTransform) and inner iterations.
 // usage: aero_bench <mesh.msh> [iterations=20] [threads...=1 2]; env AERO_BENCH_VARIANTS
 #include <algorithm>
 #include <chrono>
@@ -121,6 +123,59 @@ int main(int argc, char** argv) {
                   v.name, nt, inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes,
                   100.0 * t1 / (per_it * nt), 1e6 * cpu_it / cells);
     }
+  }
+  // Moving grid (1 thread): metrics/GCL of a deforming and of a rigidly moving grid, then a
+  // physical step of 10 inner iterations on the deforming grid.
+  {
+    SolverOptions o = s.options();
+    o.threads = 1;
+    o.edge_loop = EdgeLoop::Gather;
+    o.sweep_parallel = SweepParallel::Levels;
+    s.setOptions(o);
+    const std::vector<double> x0 = s.geometry().x();
+    std::vector<double> x(x0.size());
+    auto deform = [&](double t) {
+      for (std::size_t i = 0; i < x0.size() / 3; ++i) {
+        const double w = 1e-3 * t * std::sin(3 * x0[3 * i]) * std::sin(3 * x0[3 * i + 1]) * std::sin(3 * x0[3 * i + 2]);
+        x[3 * i] = x0[3 * i] + w;
+        x[3 * i + 1] = x0[3 * i + 1] - w;
+        x[3 * i + 2] = x0[3 * i + 2] + 0.5 * w;
+      }
+      return x;
+    };
+    auto best = [&](auto&& f) {
+      double wall = 1e300, cpu = 0;
+      for (int rep = 0; rep < 3; ++rep) {
+        const double c0 = cpuSeconds();
+        const auto a = std::chrono::steady_clock::now();
+        f(rep);
+        const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+        if (w < wall) {
+          wall = w;
+          cpu = cpuSeconds() - c0;
+        }
+      }
+      return std::make_pair(wall, cpu);
+    };
+    s.setState(U0);
+    s.startUnsteady();
+    const auto def = best([&](int rep) { s.setNextPositions(deform(rep + 1)); });
+    const auto rig = best([&](int rep) {
+      s.setNextRigidTransform(RigidTransform::about({0.5, 0.5, 0.5}, {0, 0, 1}, 1e-3 * (rep + 1), {1e-3, 0, 0}));
+    });
+    s.setState(U0);
+    s.startUnsteady();
+    s.setNextPositions(deform(1));
+    const auto stp = best([&](int) {
+      s.setState(U0);
+      s.step(1e-4, 10, 100);
+    });
+    const double inner = stp.second / 10;
+    std::printf("moving grid, 1 thread: metrics+GCL (setNextPositions) %.4f s, %.3f us/cell (CPU); rigid "
+                "(setNextRigidTransform) %.4f s, %.3f us/cell (CPU); inner iteration %.3f us/cell (CPU); "
+                "metrics+GCL = %.1f %% of a 10-inner-iteration step (rigid %.1f %%)\n",
+                def.first, 1e6 * def.second / cells, rig.first, 1e6 * rig.second / cells, 1e6 * inner / cells,
+                100 * def.second / (def.second + stp.second), 100 * rig.second / (rig.second + stp.second));
   }
   return 0;
 }
