@@ -27,25 +27,25 @@ std::ofstream openOut(const std::string& path) {
 
 void pointData(std::ofstream& f, const Solver& s, const std::vector<int>& nodes) {
   const FreeStream& inf = s.freeStream();
-  const double g = s.options().gamma;
+  const IdealGas& gas = s.gas();
   const double q_inf = 0.5 * inf.rho * (inf.V[0] * inf.V[0] + inf.V[1] * inf.V[1] + inf.V[2] * inf.V[2]);
-  std::vector<double> W(5 * nodes.size());
-  for (std::size_t k = 0; k < nodes.size(); ++k) s.primitive(nodes[k], &W[5 * k]);
+  std::vector<double> W(kNVar * nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) s.primitive(nodes[k], &W[kNVar * k]);
   f << "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
   auto scalar = [&](const char* name, auto fn) {
     f << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-    for (std::size_t k = 0; k < nodes.size(); ++k) f << fn(&W[5 * k]) << "\n";
+    for (std::size_t k = 0; k < nodes.size(); ++k) f << fn(&W[kNVar * k]) << "\n";
     f << "</DataArray>\n";
   };
   scalar("density", [](const double* w) { return w[0]; });
   scalar("pressure", [](const double* w) { return w[4]; });
   scalar("Cp", [&](const double* w) { return q_inf > 0 ? (w[4] - inf.p) / q_inf : 0.0; });
   scalar("Mach", [&](const double* w) {
-    return std::sqrt((w[1] * w[1] + w[2] * w[2] + w[3] * w[3]) * w[0] / (g * w[4]));
+    return std::sqrt(w[1] * w[1] + w[2] * w[2] + w[3] * w[3]) / gas.soundSpeed(w[0], w[4]);
   });
   f << "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t k = 0; k < nodes.size(); ++k)
-    f << W[5 * k + 1] << " " << W[5 * k + 2] << " " << W[5 * k + 3] << "\n";
+    f << W[kNVar * k + 1] << " " << W[kNVar * k + 2] << " " << W[kNVar * k + 3] << "\n";
   f << "</DataArray>\n</PointData>\n";
 }
 

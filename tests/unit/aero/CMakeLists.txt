@@ -33,6 +33,7 @@ aero_mesh(hybrid hybrid.geo)
 aero_mesh(hybrid_bin hybrid.geo BINARY)
 aero_mesh(wedge wedge.geo)
 aero_mesh(wedge_coarse wedge.geo -setnumber h 0.05)
+aero_mesh(airfoil airfoil.geo -setnumber ha 0.02 -setnumber hf 0.08)
 aero_mesh(bump_1 bump.geo -setnumber h 0.1)
 aero_mesh(bump_2 bump.geo -setnumber h 0.0707)
 aero_mesh(bump_3 bump.geo -setnumber h 0.05)
@@ -64,9 +65,17 @@ add_executable(aero_ale_tests
 add_executable(aero_motion_tests
   test_deformation.cpp
   test_spline_transfer.cpp)
-foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_motion_tests)
+# Pitching airfoil against linear theory (the slowest aero tests, each under a minute of one
+# core); label validation.
+add_executable(aero_pitching_tests
+  test_pitching.cpp)
+foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_motion_tests aero_pitching_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}")
-  gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60)
+  if(t STREQUAL aero_pitching_tests)
+    gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "aero;validation")
+  else()
+    gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60)
+  endif()
 endforeach()
