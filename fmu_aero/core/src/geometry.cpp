@@ -3,8 +3,8 @@
 #include "flexflight/aero/geometry.hpp"
 
 #include <cmath>
-#include <limits>
 
+#include "flexflight/aero/deformation.hpp"
 #include "flexflight/errors.hpp"
 
 namespace flexflight::aero {
@@ -210,24 +210,8 @@ void Geometry::resetLevels() {
 }
 
 std::vector<double> Geometry::wallDistance(const std::vector<std::string>& markers) const {
-  std::vector<char> wall(mesh_.marker_names.size(), 0);
-  for (const std::string& m : markers) wall[mesh_.marker(m)] = 1;
-  std::vector<int> nodes;
-  for (int b = 0; b < d_.n_bvert; ++b)
-    if (wall[d_.bv_marker[b]] && (nodes.empty() || nodes.back() != d_.bv_node[b])) nodes.push_back(d_.bv_node[b]);
-  // Brute force, O(nodes x wall nodes): computed once per run, not per step.
-  std::vector<double> dist(d_.n_nodes, std::numeric_limits<double>::infinity());
-  for (int i = 0; i < d_.n_nodes; ++i) {
-    const double* xi = &x_ref_[3 * i];
-    double best = dist[i];
-    for (int w : nodes) {
-      const double* xw = &x_ref_[3 * w];
-      const double dx = xi[0] - xw[0], dy = xi[1] - xw[1], dz = xi[2] - xw[2];
-      best = std::min(best, dx * dx + dy * dy + dz * dz);
-    }
-    dist[i] = std::sqrt(best);
-  }
-  return dist;
+  // The deformation's distance (one implementation), over the dual mesh's edges.
+  return aero::wallDistance(mesh_, markerNodes(mesh_, markers), d_.edge_i, d_.edge_j);
 }
 
 Geometry::Levels Geometry::levels() const {

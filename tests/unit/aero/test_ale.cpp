@@ -110,6 +110,20 @@ TEST(AeroAle, FreeStreamPreservedUnderRigidTransformsOfTheReferenceGrid) {
   EXPECT_LT(dV, 1e-12);
 }
 
+TEST(AeroAle, WallDistanceOfTheGeometry) {
+  SolverOptions opt;
+  FreeStream inf;
+  Solver s(readGmsh(meshPath("box_fine.msh")), opt, inf);
+  const std::vector<double> d = s.geometry().wallDistance({"zmin"});
+  const Mesh& m = s.mesh();
+  double worst = 0;
+  for (int i = 0; i < m.nNodes(); ++i) {
+    EXPECT_GE(d[i], m.x[i][2] - 1e-12);  // never nearer than the plane
+    worst = std::max(worst, d[i] - m.x[i][2]);
+  }
+  EXPECT_LT(worst, 0.125);  // the nearest wall node is within a cell size of the foot point
+}
+
 TEST(AeroAle, RigidRotationAboutInvariantWallsLeavesTheFlowAtRest) {
   // Air at rest, walls z = 0 (slip) and z = 1 (symmetry) turning in their planes, far field on
   // the sides: nothing may move.

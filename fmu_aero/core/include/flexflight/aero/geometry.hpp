@@ -68,7 +68,8 @@ class Geometry {
   /// All past levels := level n+1 (start of a time-accurate run).
   void resetLevels();
 
-  /// Distance of every node to the nearest node of the given wall markers (reference grid).
+  /// Distance of every node to the nearest node of the given wall markers on the reference grid
+  /// Mesh::x (the deformation's wallDistance, over the edge graph).
   std::vector<double> wallDistance(const std::vector<std::string>& markers) const;
 
   /// Everything time-dependent, for save/restore (bitwise).
