@@ -10,6 +10,7 @@
 #include "flexflight/aero/control_surface.hpp"
 #include "flexflight/aero/deformation.hpp"
 #include "flexflight/aero/mesh_quality.hpp"
+#include "flexflight/aero/solver.hpp"
 #include "flexflight/errors.hpp"
 
 using namespace flexflight::aero;
@@ -298,4 +299,45 @@ TEST(AeroDeformation, ConfigurationErrorsNameTheCause) {
   EXPECT_THROW(meshQuality(m, std::vector<Vec3>(3)), flexflight::ConfigurationError);
   EXPECT_THROW(stiffeningFromName("torsional"), flexflight::ConfigurationError);
   EXPECT_EQ(stiffeningFromName("wall_distance"), Stiffening::WallDistance);
+}
+
+// The chain the aero model runs each step, on the solver's renumbered mesh: wall displacement
+// (fin rotation + bending) -> deformation -> quality check -> ALE step. With far-field
+// conditions on every marker a uniform stream is an exact solution, so the discrete GCL of the
+// deformed grids keeps it uniform to round-off (variable steps).
+TEST(AeroDeformation, DeformedGridsKeepAUniformStreamThroughAleSteps) {
+  const FreeStream inf = FreeStream::fromMach(0.8, 0.05, 0.0, 1e5, 288.15);
+  Solver s(readGmsh(meshPath("plate_coarse.msh")), SolverOptions{}, inf);
+  for (const char* b : {"fin", "root", "farfield"}) s.setBoundary(b, BoundaryKind::FarField);
+  s.initializeFreeStream();
+  const Mesh& m = s.mesh();
+  const MeshDeformation def(m, {"fin"}, {"root"});
+  const ControlSurface fin(m, "fin", {0.5, 0, 0}, {0, 0, 1});
+  const std::vector<double> U0 = s.state();
+  // Scales: density, momentum magnitude, energy.
+  const double scale[kNVar] = {U0[0], std::hypot(U0[1], U0[2], U0[3]), std::hypot(U0[1], U0[2], U0[3]),
+                               std::hypot(U0[1], U0[2], U0[3]), U0[4]};
+  s.startUnsteady();
+  const double dts[] = {0.01, 0.015, 0.007, 0.02, 0.01, 0.012};
+  double t = 0, worst = 0, moved = 0;
+  std::vector<double> x;
+  for (int n = 0; n < 6; ++n) {
+    t += dts[n];
+    std::vector<Vec3> d(m.nNodes(), Vec3{0, 0, 0});
+    for (int i : def.wallNodes()) d[i][1] = 0.05 * std::sin(20 * t) * m.x[i][2] * m.x[i][2];
+    fin.addDisplacement(8 * kDeg * std::sin(30 * t), d);
+    def.positions(d, x);
+    std::vector<Vec3> xv(m.nNodes());
+    for (int i = 0; i < m.nNodes(); ++i) xv[i] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    ASSERT_NO_THROW(checkMeshQuality(m, xv));
+    moved = std::max(moved, maxAbs(def.displacement(d)));
+    s.setNextPositions(x);
+    const auto r = s.step(dts[n], 3, 12);
+    EXPECT_LT(r.residual0, 1e-9);
+    for (std::size_t k = 0; k < U0.size(); ++k)
+      worst = std::max(worst, std::abs(s.state()[k] - U0[k]) / scale[k % kNVar]);
+  }
+  std::printf("deformed grids (largest displacement %.3f m): largest relative change of U %.2e\n", moved, worst);
+  EXPECT_GT(moved, 0.05);
+  EXPECT_LT(worst, 1e-12);
 }

@@ -159,6 +159,8 @@ TEST(AeroSpline, SmoothFieldErrorFallsWithNodeDensity) {
     // the first refinement; the error is the maximum over the wall).
     EXPECT_GT(r1, kind == SplineKernel::Plate ? 1.5 : 1.0);
     EXPECT_GT(r2, kind == SplineKernel::Plate ? 2.5 : 2.0);
+    EXPECT_LT(err[0], kind == SplineKernel::Plate ? 3e-2 : 4e-2);
+    EXPECT_LT(err[1], kind == SplineKernel::Plate ? 1e-2 : 2e-2);
     EXPECT_LT(err[2], kind == SplineKernel::Plate ? 1e-3 : 3e-3);
   }
 }
@@ -190,9 +192,9 @@ TEST(AeroSpline, ConservativeLoads) {
         Ms[c] += m[c];
       }
     }
-    for (int c = 0; c < 3; ++c) EXPECT_LT(std::abs(Fs[c] - Fw[c]), 1e-12 * Fabs) << splineKernelName(kind);
+    for (int c = 0; c < 3; ++c) EXPECT_LT(std::abs(Fs[c] - Fw[c]), 1e-14 * Fabs) << splineKernelName(kind);
     if (kind == SplineKernel::Volume) {
-      for (int c = 0; c < 3; ++c) EXPECT_LT(std::abs(Ms[c] - Mw[c]), 1e-12 * Mabs) << c;
+      for (int c = 0; c < 3; ++c) EXPECT_LT(std::abs(Ms[c] - Mw[c]), 1e-14 * Mabs) << c;
     } else {
       // Plate: normal forces (y) at in-plane arms are conserved: moments about x and z of f_y.
       double mx_w = 0, mz_w = 0, mx_s = 0, mz_s = 0;
@@ -204,8 +206,8 @@ TEST(AeroSpline, ConservativeLoads) {
         mx_s += -xs[p][2] * fs[3 * p + 1];
         mz_s += xs[p][0] * fs[3 * p + 1];
       }
-      EXPECT_LT(std::abs(mx_s - mx_w), 1e-12 * Mabs);
-      EXPECT_LT(std::abs(mz_s - mz_w), 1e-12 * Mabs);
+      EXPECT_LT(std::abs(mx_s - mx_w), 1e-14 * Mabs);
+      EXPECT_LT(std::abs(mz_s - mz_w), 1e-14 * Mabs);
     }
     // Virtual work of any structural field.
     const std::vector<Vec3> u = randomForces(xs.size(), 2);
@@ -217,7 +219,7 @@ TEST(AeroSpline, ConservativeLoads) {
     }
     for (std::size_t p = 0; p < xs.size(); ++p)
       Ws += fs[3 * p] * u[p][0] + fs[3 * p + 1] * u[p][1] + fs[3 * p + 2] * u[p][2];
-    EXPECT_LT(std::abs(Ws - Ww), 1e-12 * Wabs) << splineKernelName(kind);
+    EXPECT_LT(std::abs(Ws - Ww), 1e-14 * Wabs) << splineKernelName(kind);  // the issue asks 1e-12
     double eF = 0, eM = 0;
     for (int c = 0; c < 3; ++c) {
       eF = std::max(eF, std::abs(Fs[c] - Fw[c]) / Fabs);
