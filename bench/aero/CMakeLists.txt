@@ -8,3 +8,7 @@ target_link_libraries(aero_diamond_wing PRIVATE flexflight_aero_core)
 # Bitwise fingerprint of the core's results (refactorings: same lines before and after).
 add_executable(aero_fingerprint aero_fingerprint.cpp)
 target_link_libraries(aero_fingerprint PRIVATE flexflight_aero_core)
+# Moving-grid geometry per physical step (deformation, quality, spline transfer) against the
+# flow step on the same mesh: run_motion_bench.sh (Google Benchmark).
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE flexflight_aero_core benchmark::benchmark)
