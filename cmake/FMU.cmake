@@ -70,7 +70,8 @@ function(flexflight_add_fmu)
             "-DRESOURCES=${resources}" -DDOC=${doc} -DFMU=${fmu_file} -DNAME=${F_NAME}
             -P ${FLEXFLIGHT_FMU_CMAKE_DIR}/PackageFMU.cmake
     DEPENDS ${F_NAME}_fmu ${xml} ${resources} ${doc} ${FLEXFLIGHT_FMU_CMAKE_DIR}/PackageFMU.cmake
-    COMMENT "Packaging ${fmu_file}")
+    COMMENT "Packaging ${fmu_file}"
+    VERBATIM)  # keeps a list of several RESOURCES one argument (no ';' reaching the shell)
   add_custom_target(${F_NAME}_package ALL DEPENDS ${fmu_file})
   set_property(GLOBAL APPEND PROPERTY FLEXFLIGHT_FMUS ${F_NAME})
 endfunction()

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/errors.hpp"
 #include "fmi2/fmi2Functions.h"
 #include "fmi2/slave.hpp"
 
@@ -127,8 +128,7 @@ inline Instance* asInstance(fmi2Component c) {
 
 // Checks that `call` is allowed now; logs and returns false otherwise.
 inline bool allowed(Instance* inst, const char* call, unsigned allowedMask) {
-  if (inst && (static_cast<unsigned>(inst->state) & allowedMask))
-    return true;
+  if (inst && (static_cast<unsigned>(inst->state) & allowedMask)) return true;
   return refuse(inst, call);
 }
 
@@ -170,6 +170,17 @@ fmi2Status guarded(Instance* inst, const char* call, F&& f, State onError = Stat
   } catch (const ff::Discard& e) {
     inst->log(fmi2Discard, "logStatusDiscard", std::string(call) + ": " + e.what());
     return fmi2Discard;
+  } catch (const flexflight::StepFailure& e) {
+    // The error kinds of the cores (flexflight/errors.hpp), mapped here once for every FMU: a
+    // step that failed but may be retried is fmi2Discard; anything else (ConfigurationError
+    // included, below as std::exception) is fmi2Error.
+    if (std::strcmp(call, "fmi2DoStep") == 0) {
+      inst->log(fmi2Discard, "logStatusDiscard", std::string(call) + ": " + e.what());
+      return fmi2Discard;
+    }
+    inst->error(std::string(call) + ": " + e.what());
+    inst->state = onError;
+    return fmi2Error;
   } catch (const ff::Error& e) {
     inst->error(std::string(call) + ": " + e.what());
     inst->state = onError;

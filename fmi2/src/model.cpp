@@ -1,3 +1,4 @@
+#include <fstream>
 #include <string>
 
 #include "fmi2/slave.hpp"
@@ -32,6 +33,22 @@ void Model::bind(unsigned vr, bool* storage) {
 }
 void Model::bind(unsigned vr, std::string* storage) {
   bindAny(vr, Type::String, storage);
+}
+
+std::string Model::resolveFile(const char* parameter, const std::string& f) const {
+  if (f.empty()) throw Error(std::string("parameter '") + parameter + "' is empty: give a file name");
+  if (f[0] == '/') {
+    if (!std::ifstream(f).good()) throw Error(std::string("parameter '") + parameter + "': file '" + f + "' not found");
+    return f;
+  }
+  const std::string& res = ctx_.resourceDirectory;
+  if (!res.empty()) {
+    const std::string p = res + (res.back() == '/' ? "" : "/") + f;
+    if (std::ifstream(p).good()) return p;
+  }
+  if (std::ifstream(f).good()) return f;
+  throw Error(std::string("parameter '") + parameter + "': file '" + f +
+              "' not found (looked in the resources folder '" + res + "' and the working directory)");
 }
 
 double Model::inputAt(unsigned vr, double tau) const {

@@ -16,4 +16,4 @@ add_library(flexflight_structure_core STATIC
 target_include_directories(flexflight_structure_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flexflight_structure_core
   PUBLIC Eigen3::Eigen flexflight_modal
-  PRIVATE Spectra::Spectra SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static)
+  PRIVATE flexflight_common Spectra::Spectra SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static)

@@ -94,11 +94,9 @@ class Structure : public Model {
   void step(double t, double h) override {
     if (!dyn_) throw Error("doStep before initialization");
     const st::ElasticInputs inputs = [this](double tau, st::RigidMotion& m, Eigen::VectorXd& Q) { inputsAt(tau, m, Q); };
-    try {
-      dyn_->step(t, h, inputs);
-    } catch (const std::runtime_error& e) {
-      throw Discard(std::string(e.what()) + " at t = " + std::to_string(t) + ", h = " + std::to_string(h));
-    }
+    // A failed integration throws flexflight::StepFailure (fmi2Discard, mapped by the framework);
+    // any other exception is an fmi2Error.
+    dyn_->step(t, h, inputs);
     if (!dyn_->eta.allFinite() || !dyn_->eta_dot.allFinite())
       throw Error("modal state is not finite after the step at t = " + std::to_string(t) +
                   " (RK4 unstable? omega_max h / n_substeps = " + std::to_string(omegaMax_ * h / nSubsteps_) + ", needs < 2.8)");

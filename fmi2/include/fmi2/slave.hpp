@@ -124,6 +124,9 @@ class Model {
   bool terminateRequested() const { return terminateRequested_; }
 
   const Context& context() const { return ctx_; }
+  // The file a String parameter names: an absolute path as is; a relative one is looked up in
+  // the FMU's resources folder, then the working directory. Throws Error naming the parameter.
+  std::string resolveFile(const char* parameter, const std::string& file) const;
   void logInfo(const std::string& msg) const { log(0, "logEvents", msg); }
   void logWarning(const std::string& msg) const { log(1, "logStatusWarning", msg); }
   void log(int status, const char* category, const std::string& msg) const {

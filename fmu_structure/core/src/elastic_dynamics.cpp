@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "flexflight/errors.hpp"
+
 namespace flexflight::structure {
 
 struct ElasticDynamics::Sundials {
@@ -45,6 +47,13 @@ int jacCallback(sunrealtype t, N_Vector, N_Vector, SUNMatrix J, void* user, N_Ve
 }
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("elastic dynamics: ") + what + " failed (SUNDIALS flag " + std::to_string(flag) + ")");
+}
+// The integration of a step failed (e.g. too much work, error test failures): the modal state is
+// still the one before the step, so the caller may retry with a smaller step.
+void checkStep(int flag, const char* what, double t, double h) {
+  if (flag < 0)
+    throw flexflight::StepFailure(std::string("elastic dynamics: ") + what + " failed (SUNDIALS flag " + std::to_string(flag) +
+                                  ") in the step from t = " + std::to_string(t) + ", h = " + std::to_string(h));
 }
 }  // namespace
 
@@ -161,13 +170,13 @@ void ElasticDynamics::step(double t, double h, const ElasticInputs& inputs) {
       check(ERKStepReset(sun_->erk, tk, sun_->y), "ERKStepReset");
       check(ERKStepSetFixedStep(sun_->erk, k + 1 == substeps_ ? (t + h) - tk : hs), "ERKStepSetFixedStep");
       flag = ERKStepEvolve(sun_->erk, t + h, sun_->y, &tret, ARK_ONE_STEP);
-      check(flag, "ERKStepEvolve");
+      checkStep(flag, "ERKStepEvolve", t, h);
     }
   } else {
     check(CVodeReInit(sun_->cvode, t, sun_->y), "CVodeReInit");
     check(CVodeSetStopTime(sun_->cvode, t + h), "CVodeSetStopTime");
     flag = CVode(sun_->cvode, t + h, sun_->y, &tret, CV_NORMAL);
-    check(flag, "CVode");
+    checkStep(flag, "CVode", t, h);
   }
   inputs_ = nullptr;
   eta = Eigen::Map<const Eigen::VectorXd>(y, n);

@@ -239,6 +239,24 @@ TEST(Framework, DiscardAllowsRetryFromSavedState) {
   fmi2FreeFMUstate(p.c, &s);
 }
 
+// The cores' error kinds are mapped once, here: a retryable StepFailure from doStep is
+// fmi2Discard (the state before the step is kept), a ConfigurationError or any other exception
+// is fmi2Error.
+TEST(Framework, CoreErrorKindsMapToDiscardOrError) {
+  for (const char* kind : {"step_failure", "configuration", "runtime"}) {
+    Probe p;
+    fmi2ValueReference r = vr::label;
+    fmi2String s = kind;
+    ASSERT_EQ(fmi2SetString(p.c, &r, 1, &s), fmi2OK);
+    ASSERT_EQ(p.setReal(vr::t_fail, 0.15), fmi2OK);
+    p.init();
+    ASSERT_EQ(fmi2DoStep(p.c, 0.0, 0.1, fmi2True), fmi2OK);
+    const fmi2Status expected = std::string(kind) == "step_failure" ? fmi2Discard : fmi2Error;
+    EXPECT_EQ(fmi2DoStep(p.c, 0.1, 0.1, fmi2True), expected) << kind;
+    EXPECT_TRUE(p.log.contains("fmi2DoStep: failing on purpose at t = 0.1")) << kind << "\n" << p.log.all();
+  }
+}
+
 TEST(Framework, TerminateRequestIsReportedAsDiscardAndStatus) {
   Probe p;
   ASSERT_EQ(p.setReal(vr::t_terminate, 0.2), fmi2OK);

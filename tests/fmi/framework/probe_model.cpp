@@ -1,4 +1,7 @@
 // The probe test FMU: just enough model to exercise every path of the slave framework.
+#include <stdexcept>
+
+#include "flexflight/errors.hpp"
 #include "fmi2/slave.hpp"
 #include "probe_variables.hpp"
 
@@ -33,7 +36,14 @@ class Probe : public Model {
   }
   void step(double t, double h) override {
     if (h > hMax_) throw Discard("step size " + std::to_string(h) + " > h_max");
-    if (t + h >= tFail_) throw Error("failing on purpose at t = " + std::to_string(t));
+    if (t + h >= tFail_) {
+      // The label picks the error kind a core would throw (flexflight/errors.hpp).
+      const std::string what = "failing on purpose at t = " + std::to_string(t);
+      if (label_ == "step_failure") throw flexflight::StepFailure(what);
+      if (label_ == "configuration") throw flexflight::ConfigurationError(what);
+      if (label_ == "runtime") throw std::runtime_error(what);
+      throw Error(what);
+    }
     // Midpoint of a linear input is exact for its integral.
     if (active_) x_ += gain_ * h * inputAt(vr::u, t + 0.5 * h);
     ++nSteps_;

@@ -1,9 +1,9 @@
-#include "flexflight/flight/atmosphere.hpp"
+#include "flexflight/atmosphere.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace flexflight::flight {
+namespace flexflight {
 
 double geopotentialAltitude(double h) {
   return isa::kEarthRadius * h / (isa::kEarthRadius + h);
@@ -46,4 +46,4 @@ Atmosphere isa1976(double h) {
   return a;
 }
 
-}  // namespace flexflight::flight
+}  // namespace flexflight
