@@ -1,2 +1,4 @@
-# Aero FMU: core/ is the CFD library (no FMI types); fmu/ (FMI glue) comes with the coupling issue.
+# Aero discipline: core/ (finite-volume Euler solver and the aero models, no FMI types) and
+# fmu/ (the aero FMU, FMI glue only).
 add_subdirectory(core)
+add_subdirectory(fmu)

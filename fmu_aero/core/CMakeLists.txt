@@ -32,3 +32,16 @@ target_link_libraries(flexflight_aero_core PRIVATE SuiteSparse::cholmod)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(flexflight_aero_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
+
+# The aero models behind the aero FMU (no FMI): the wall surface (body axes, mode shapes,
+# control surfaces), one loads summary, piston theory and the Euler model on the solver above.
+# The modal model file is read with the structure core's reader.
+add_library(flexflight_aero_models STATIC
+  src/wall.cpp
+  src/wall_loads.cpp
+  src/aero_model.cpp
+  src/piston.cpp
+  src/euler_model.cpp)
+target_link_libraries(flexflight_aero_models
+  PUBLIC flexflight_aero_core flexflight_common Eigen3::Eigen
+  PRIVATE flexflight_atmosphere flexflight_structure_core)

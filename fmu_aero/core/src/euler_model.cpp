@@ -1,0 +1,270 @@
+// The Euler model: Solver set-up from the configuration, steady initialization, dual-time steps,
+// loads on the wall, FMU state and restart files.
+#include "flexflight/aero/euler_model.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "flexflight/aero/output.hpp"
+#include "flexflight/byte_stream.hpp"
+#include "flexflight/errors.hpp"
+
+namespace flexflight::aero {
+
+namespace {
+constexpr char kRestartMagic[] = "flexflight-aero-restart 1\n";
+using Reader = ByteReader<ConfigurationError>;
+
+void putFlow(ByteWriter& w, const Solver::TimeState& s) {
+  for (const auto* v : {&s.U, &s.U_n, &s.U_nm1, &s.vol_n, &s.vol_nm1, &s.xyz, &s.vg_n, &s.bv_vg_n}) w.put(*v);
+  w.put(s.time);
+  w.put(s.dt_prev);
+  w.put(s.n_steps);
+}
+Solver::TimeState getFlow(Reader& r) {
+  Solver::TimeState s;
+  for (auto* v : {&s.U, &s.U_n, &s.U_nm1, &s.vol_n, &s.vol_nm1, &s.xyz, &s.vg_n, &s.bv_vg_n}) r.get(*v);
+  r.get(s.time);
+  r.get(s.dt_prev);
+  r.get(s.n_steps);
+  return s;
+}
+void putInputs(ByteWriter& w, const AeroInputs& in) {
+  for (const Vec3* v : {&in.R, &in.euler, &in.V_c, &in.omega}) w.put(*v);
+  w.put(in.eta);
+  w.put(in.eta_dot);
+  w.put(in.delta);
+}
+AeroInputs getInputs(Reader& r) {
+  AeroInputs in;
+  for (Vec3* v : {&in.R, &in.euler, &in.V_c, &in.omega}) r.get(*v);
+  r.get(in.eta);
+  r.get(in.eta_dot);
+  r.get(in.delta);
+  return in;
+}
+}  // namespace
+
+EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullptr), mesh_(std::move(mesh)) {
+  const EulerOptions& e = cfg.euler;
+  if (e.linear_solver != "lusgs")
+    throw ConfigurationError("parameter 'numerics.linear_solver' = '" + e.linear_solver + "' is unknown; use lusgs");
+  if (e.order != 1 && e.order != 2)
+    throw ConfigurationError("parameter 'numerics.order' = " + std::to_string(e.order) + " must be 1 or 2");
+  if (e.threads < 1)
+    throw ConfigurationError("parameter 'numerics.threads' = " + std::to_string(e.threads) + " must be >= 1");
+  if (e.max_inner < 1) throw ConfigurationError("parameter 'numerics.max_inner_iterations' must be >= 1");
+  if (e.steady_iterations < 0) throw ConfigurationError("parameter 'numerics.steady_iterations' must be >= 0");
+  if (!(e.cfl > 0) || !(e.cfl_inner > 0))
+    throw ConfigurationError("parameters 'numerics.cfl' and 'numerics.cfl_inner' must be > 0");
+  if (!(e.residual_drop > 0) || !(e.steady_residual_drop > 0))
+    throw ConfigurationError("parameters 'numerics.residual_drop' and 'numerics.steady_residual_drop' must be > 0");
+  try {
+    fluxSchemeFromName(e.flux);
+  } catch (const std::invalid_argument& x) {
+    throw ConfigurationError(std::string("parameter 'numerics.flux': ") + x.what());
+  }
+  // Every marker of the mesh needs a boundary condition; every named marker must exist.
+  wall_markers_ = cfg.wall.markers;
+  for (const ControlSpec& c : cfg.wall.controls)
+    if (!c.marker.empty()) wall_markers_.push_back(c.marker);
+  std::vector<int> kind(mesh_.marker_names.size(), -1);
+  const auto assign = [&](const std::vector<std::string>& names, const char* param, int k) {
+    for (const std::string& n : names) {
+      try {
+        kind[mesh_.marker(n)] = k;
+      } catch (const MeshError& x) {
+        throw ConfigurationError(std::string("parameter '") + param + "': " + x.what());
+      }
+    }
+  };
+  assign(cfg.farfield_markers, "markers.farfield", 1);
+  assign(cfg.symmetry_markers, "markers.symmetry", 2);
+  assign(wall_markers_, "markers.wall", 0);
+  for (std::size_t m = 0; m < kind.size(); ++m) {
+    if (kind[m] < 0)
+      throw ConfigurationError(
+          "mesh '" + mesh_.source + "': marker '" + mesh_.marker_names[m] +
+          "' has no boundary condition; list it in markers.wall, markers.farfield or markers.symmetry");
+    kinds_.push_back(kind[m] == 0   ? BoundaryKind::SlipWall
+                     : kind[m] == 1 ? BoundaryKind::FarField
+                                    : BoundaryKind::Symmetry);
+  }
+}
+
+SolverOptions EulerModel::solverOptions() const {
+  const EulerOptions& e = cfg_.euler;
+  SolverOptions opt;
+  opt.flux = fluxSchemeFromName(e.flux);
+  opt.order = e.order;
+  opt.cfl = e.cfl;
+  opt.cfl_inner = e.cfl_inner;
+  opt.threads = e.threads;
+  opt.ref_length = cfg_.reference.c;
+  return opt;
+}
+
+FreeStream EulerModel::freeStream(const AeroInputs& in) const {
+  // The mesh is in the geometry frame; the air moves at -V_air relative to the body.
+  const Vec3 V = airVelocity(in);
+  const GeometryFrame g = GeometryFrame::fromAxes(cfg_.wall.origin, cfg_.wall.axes);
+  const Eigen::Vector3d Vg = g.A.transpose() * Eigen::Vector3d(-V[0], -V[1], -V[2]);
+  FreeStream inf;
+  inf.rho = air_.rho;
+  inf.p = air_.p;
+  inf.V = {Vg(0), Vg(1), Vg(2)};
+  return inf;
+}
+
+void EulerModel::prepare(const AeroInputs& in) {
+  initial_ = in;
+  solver_ = std::make_unique<Solver>(mesh_, solverOptions(), freeStream(in));
+  for (std::size_t m = 0; m < kinds_.size(); ++m) solver_->setBoundary(mesh_.marker_names[m], kinds_[m]);
+  // The wall of the solver's (renumbered) mesh, so that wall node i is solver node meshNode(i).
+  wall_ = std::make_shared<const Wall>(solver_->mesh(), cfg_.wall);
+}
+
+AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
+  prepare(in);
+  steps_ = 0;
+  const EulerOptions& e = cfg_.euler;
+  if (!e.restart_file.empty()) {
+    std::ifstream f(e.restart_file, std::ios::binary);
+    if (!f) throw ConfigurationError("restart_file '" + e.restart_file + "' cannot be opened");
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::size_t nm = sizeof(kRestartMagic) - 1;
+    if (bytes.size() < nm || std::memcmp(bytes.data(), kRestartMagic, nm) != 0)
+      throw ConfigurationError("restart_file '" + e.restart_file + "' is not a FlexFlight aero restart file");
+    Reader r(bytes.data() + nm, bytes.size() - nm, "restart_file '" + e.restart_file + "'");
+    try {
+      solver_->loadState(getFlow(r));
+    } catch (const std::invalid_argument& x) {
+      throw ConfigurationError("restart_file '" + e.restart_file + "': " + x.what());
+    }
+    last_inner_ = 0;
+    last_drop_ = 0;
+  } else {
+    Solver::SteadyResult r;
+    try {
+      r = solver_->solveSteady(e.steady_iterations, e.steady_residual_drop);
+    } catch (const std::runtime_error& x) {
+      throw ConfigurationError(std::string("euler: steady initialization failed: ") + x.what());
+    }
+    last_inner_ = r.iterations;
+    last_drop_ = r.residual > 0 && r.residual0 > 0 ? std::log10(r.residual0 / r.residual) : 0.0;
+    if (!r.converged)
+      warn("euler: the steady initialization stopped after " + std::to_string(r.iterations) +
+           " iterations with a residual drop of " + std::to_string(last_drop_) + " decades (asked " +
+           std::to_string(e.steady_residual_drop) + ")");
+  }
+  solver_->startUnsteady(t0);
+  writeOutput("0");
+  return outputs();
+}
+
+void EulerModel::checkFixedWall(const AeroInputs& in) const {
+  const Vec3 V0 = airVelocity(initial_), V = airVelocity(in);
+  if (V != V0 || in.omega != initial_.omega || in.eta != initial_.eta || in.eta_dot != initial_.eta_dot ||
+      in.delta != initial_.delta)
+    throw ConfigurationError(
+        "model 'euler': the inputs move or deform the wall (flight state, eta, eta_dot or delta changed since "
+        "initialization), but the CFD core has no moving grids yet; use model = piston for a moving or flexible wall");
+}
+
+AeroOutputs EulerModel::step(double t, double dt, const AeroInputs& in) {
+  checkFixedWall(in);
+  const EulerOptions& e = cfg_.euler;
+  // The state before the step, so that a failed step leaves it (the master may retry).
+  const Solver::TimeState before = solver_->saveState();
+  Solver::StepResult r;
+  try {
+    r = solver_->step(dt, e.max_inner, e.residual_drop);
+  } catch (const std::runtime_error& x) {
+    solver_->loadState(before);
+    throw StepFailure(std::string("euler: ") + x.what() + " (step from t = " + std::to_string(t) +
+                      " s, dt = " + std::to_string(dt) + " s)");
+  }
+  if (!(r.residual <= r.residual0)) {
+    solver_->loadState(before);
+    throw StepFailure("euler: the inner iterations diverged in the step from t = " + std::to_string(t) +
+                      " s (residual " + std::to_string(r.residual0) + " -> " + std::to_string(r.residual) +
+                      "); reduce dt or numerics.cfl_inner");
+  }
+  last_inner_ = r.inner;
+  last_drop_ = r.residual > 0 ? std::log10(r.residual0 / r.residual) : e.residual_drop;
+  ++steps_;
+  if (cfg_.output_interval > 0 && steps_ % cfg_.output_interval == 0) writeOutput(std::to_string(steps_));
+  return outputs();
+}
+
+std::vector<Vec3> EulerModel::nodalForces() const {
+  const Loads L = solver_->loads(wall_markers_, Vec3{0, 0, 0}, air_.p);
+  std::vector<Vec3> f(wall_->nNodes(), Vec3{0, 0, 0});
+  const Eigen::Matrix3d& A = wall_->frame().A;
+  for (std::size_t k = 0; k < L.nodes.size(); ++k) {
+    const Eigen::Vector3d fb = A * Eigen::Vector3d(L.node_force[k][0], L.node_force[k][1], L.node_force[k][2]);
+    Vec3& fi = f[wall_->wallNode(L.nodes[k])];
+    for (int c = 0; c < 3; ++c) fi[c] += fb(c);
+  }
+  return f;
+}
+
+AeroOutputs EulerModel::outputs() const {
+  AeroOutputs o = summarize(wallState(initial_), nodalForces(), initial_);
+  o.inner_iterations = last_inner_;
+  o.residual_drop = last_drop_;
+  return o;
+}
+
+AeroOutputs EulerModel::evaluate(const AeroInputs&) const {
+  return outputs();
+}
+
+std::vector<std::uint8_t> EulerModel::saveState() const {
+  ByteWriter w;
+  putInputs(w, initial_);
+  putFlow(w, solver_->saveState());
+  w.put(last_inner_);
+  w.put(last_drop_);
+  w.put(steps_);
+  return w.bytes();
+}
+
+void EulerModel::loadState(const std::vector<std::uint8_t>& bytes) {
+  Reader r(bytes.data(), bytes.size(), "euler model state");
+  const AeroInputs in = getInputs(r);
+  if (!solver_ || airVelocity(in) != airVelocity(initial_)) prepare(in);  // a fresh instance
+  initial_ = in;
+  try {
+    solver_->loadState(getFlow(r));
+  } catch (const std::invalid_argument& x) {
+    throw ConfigurationError(std::string("euler model state: ") + x.what());
+  }
+  r.get(last_inner_);
+  r.get(last_drop_);
+  r.get(steps_);
+}
+
+void EulerModel::writeRestart(const std::string& path) const {
+  ByteWriter w;
+  w.putBytes(kRestartMagic, sizeof(kRestartMagic) - 1);
+  putFlow(w, solver_->saveState());
+  std::ofstream f(path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(w.bytes().data()), static_cast<std::streamsize>(w.bytes().size()));
+  if (!f) throw ConfigurationError("output.directory: cannot write '" + path + "'");
+}
+
+void EulerModel::writeOutput(const std::string& tag) const {
+  const std::string& dir = cfg_.output_directory;
+  if (dir.empty()) return;
+  writeSurfaceVtu(*solver_, dir + "/surface_" + tag + ".vtu");
+  writeVolumeVtu(*solver_, dir + "/flow_" + tag + ".vtu");
+  writeRestart(dir + "/restart_" + tag + ".bin");
+  std::vector<double> dp(wall_->nNodes());
+  for (int i = 0; i < wall_->nNodes(); ++i) dp[i] = solver_->pressure(wall_->meshNode(i)) - air_.p;
+  writeSurfaceCsv("surface_" + tag + ".csv", wallState(initial_), dp);
+}
+
+}  // namespace flexflight::aero

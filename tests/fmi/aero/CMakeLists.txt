@@ -1,0 +1,17 @@
+# The aero FMU through the FMI API (white box: links aero_model). The packaged wing resources
+# are build products of the aero FMU; the millimetre copy of its mesh is made here.
+find_program(GMSH_EXECUTABLE gmsh REQUIRED)
+set(mm_mesh ${CMAKE_CURRENT_BINARY_DIR}/plate_wing_mm.msh)
+add_custom_command(OUTPUT ${mm_mesh}
+  COMMAND ${GMSH_EXECUTABLE} -3 ${PROJECT_SOURCE_DIR}/examples/plate_wing/plate_wing.geo -format msh41
+          -setnumber Mesh.ScalingFactor 1000 -o ${mm_mesh} > ${CMAKE_CURRENT_BINARY_DIR}/plate_wing_mm.log
+  DEPENDS ${PROJECT_SOURCE_DIR}/examples/plate_wing/plate_wing.geo VERBATIM)
+add_custom_target(aero_fmu_test_meshes DEPENDS ${mm_mesh})
+add_executable(aero_fmu_tests aero_fmu_tests.cpp)
+target_link_libraries(aero_fmu_tests PRIVATE aero_model flexflight_aero_models flexflight_structure_core GTest::gtest_main)
+target_include_directories(aero_fmu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(aero_fmu_tests PRIVATE
+  FLEXFLIGHT_AERO_RESOURCES="${CMAKE_BINARY_DIR}/fmu_aero/fmu"
+  FLEXFLIGHT_AERO_MM_MESH="${mm_mesh}")
+add_dependencies(aero_fmu_tests aero_package aero_fmu_test_meshes)
+gtest_discover_tests(aero_fmu_tests DISCOVERY_TIMEOUT 60)

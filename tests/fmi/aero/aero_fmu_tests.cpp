@@ -1,0 +1,381 @@
+// The aero FMU through the FMI 2.0 C API: the packaged default (piston theory on the plate-like
+// wing) against the closed-form piston drag, generalized forces of rigid modes, state round
+// trips, independent instances, bad input, and the Euler model against the core run directly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "aero_variables.hpp"
+#include "flexflight/aero/euler_model.hpp"
+#include "flexflight/atmosphere.hpp"
+#include "flexflight/structure/modal_model.hpp"
+#include "fmi2/fmi2Functions.h"
+#include "fmi_test_log.hpp"
+
+namespace vr = flexflight::fmu::aero::vr;
+namespace st = flexflight::structure;
+namespace ae = flexflight::aero;
+
+namespace {
+
+using flexflight::test::Log;
+using flexflight::test::logger;
+const std::string kRes = FLEXFLIGHT_AERO_RESOURCES;
+
+class Fmu {
+ public:
+  Fmu() : cb_{logger, nullptr, nullptr, nullptr, &log} {
+    const std::string uri = "file://" + kRes;
+    c = fmi2Instantiate("aero", fmi2CoSimulation, vr::kGuid, uri.c_str(), &cb_, fmi2False, fmi2True);
+  }
+  ~Fmu() {
+    if (c) fmi2FreeInstance(c);
+  }
+  Fmu(const Fmu&) = delete;
+  Fmu& operator=(const Fmu&) = delete;
+  fmi2Status enter() {
+    EXPECT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+    return fmi2EnterInitializationMode(c);
+  }
+  fmi2Status exit() { return fmi2ExitInitializationMode(c); }
+  void init() {
+    ASSERT_EQ(enter(), fmi2OK);
+    ASSERT_EQ(exit(), fmi2OK) << log.all();
+  }
+  double real(fmi2ValueReference r) {
+    double v = NAN;
+    EXPECT_EQ(fmi2GetReal(c, &r, 1, &v), fmi2OK);
+    return v;
+  }
+  fmi2Status setReal(fmi2ValueReference r, double v) { return fmi2SetReal(c, &r, 1, &v); }
+  fmi2Status setInt(fmi2ValueReference r, int v) { return fmi2SetInteger(c, &r, 1, &v); }
+  fmi2Status setBool(fmi2ValueReference r, bool v) {
+    const fmi2Boolean b = v ? fmi2True : fmi2False;
+    return fmi2SetBoolean(c, &r, 1, &b);
+  }
+  fmi2Status setString(fmi2ValueReference r, const std::string& v) {
+    const char* s = v.c_str();
+    return fmi2SetString(c, &r, 1, &s);
+  }
+  fmi2Status step(double t, double h) { return fmi2DoStep(c, t, h, fmi2True); }
+  // Every Real output (F, M, coefficients, Q, Mach, q_dyn, residual_drop, min_cell_quality).
+  std::vector<double> outputs() {
+    std::vector<fmi2ValueReference> r;
+    for (unsigned v = vr::F_aero_x; v <= vr::min_cell_quality; ++v)
+      if (v != vr::inner_iterations) r.push_back(v);
+    std::vector<double> x(r.size());
+    EXPECT_EQ(fmi2GetReal(c, r.data(), r.size(), x.data()), fmi2OK);
+    return x;
+  }
+  Log log;
+  fmi2Component c = nullptr;
+
+ private:
+  fmi2CallbackFunctions cb_;
+};
+
+// Rigid "modes" of the packaged wing on its beam line (geometry frame, x chordwise, z up):
+// translation z, translation x, rotation about the y axis through the origin.
+std::string rigidModes(const std::string& name, double shift_y = 0.0) {
+  st::ModalModel m;
+  for (int j = 0; j <= 10; ++j) {
+    m.node_ids.push_back(j + 1);
+    m.nodes.emplace_back(0.15, 0.1 * j + shift_y, 0.0);
+  }
+  const int N = static_cast<int>(m.nodes.size());
+  m.has_rotations = true;
+  m.phi = Eigen::MatrixXd::Zero(6 * N, 3);
+  for (int s = 0; s < N; ++s) {
+    m.phi(6 * s + 2, 0) = 1.0;
+    m.phi(6 * s + 0, 1) = 1.0;
+    const Eigen::Vector3d th(0, 1, 0);
+    m.phi.block<3, 1>(6 * s, 2) = th.cross(m.nodes[s]);
+    m.phi.block<3, 1>(6 * s + 3, 2) = th;
+  }
+  m.frequency_hz = Eigen::VectorXd::Constant(3, 1.0);
+  m.generalized_mass = Eigen::VectorXd::Constant(3, 1.0);
+  m.generalized_stiffness = Eigen::VectorXd::Constant(3, std::pow(2 * M_PI, 2));
+  m.damping_ratio = Eigen::VectorXd::Zero(3);
+  const std::string path = ::testing::TempDir() + "/ffa_" + name + ".modal";
+  st::writeModalModel(m, path);
+  return path;
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/ffa_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Piston Cp of normal-wash Mach number mw at flight Mach M (Van Dyke, third order).
+double pistonCp(double mw, double M) {
+  const double g = 1.4, k = M / std::sqrt(M * M - 1);
+  return 2 / (g * M * M) * g * (k * mw + (g + 1) / 4 * mw * mw + (g + 1) / 12 * mw * mw * mw);
+}
+
+}  // namespace
+
+// Unconfigured: piston theory (Van Dyke, third order) on the packaged 4 % diamond half wing at
+// M 2, 10 km. A rectangular wing is a strip of the 2D section: faces at +-theta = atan(0.04),
+// C_D = tan(theta) (Cp(M sin theta) - Cp(-M sin theta)) on S = c b, no lift at zero incidence.
+TEST(AeroFmu, DefaultIsPistonOnThePackagedWing) {
+  Fmu f;
+  f.init();
+  const double M = 2.0, th = std::atan(0.04), Mw = M * std::sin(th);
+  const double CD = std::tan(th) * (pistonCp(Mw, M) - pistonCp(-Mw, M));
+  EXPECT_NEAR(f.real(vr::C_D), CD, 1e-9 * CD);
+  EXPECT_NEAR(f.real(vr::C_L), 0.0, 1e-12);
+  const flexflight::Atmosphere isa = flexflight::isa1976(10000.0);
+  const double q = 0.5 * 1.4 * isa.pressure * M * M;
+  EXPECT_NEAR(f.real(vr::q_dyn), q, 1e-6 * q);
+  EXPECT_NEAR(f.real(vr::Mach), M, 1e-12);
+  EXPECT_NEAR(f.real(vr::F_aero_x), -CD * q * 0.3, 1e-9 * CD * q * 0.3);  // drag: -x in body axes
+  for (int s = 0; s < 10; ++s) ASSERT_EQ(f.step(s * 1e-3, 1e-3), fmi2OK) << f.log.all();
+  EXPECT_NEAR(f.real(vr::C_D), CD, 1e-9 * CD);
+  // Bending the wing (mode 1) at a modal velocity gives a generalized damping force.
+  ASSERT_EQ(f.setReal(vr::eta_dot_1, 1.0), fmi2OK);
+  EXPECT_LT(f.real(vr::Q_1) * 1.0, 0.0);
+  EXPECT_EQ(f.real(vr::Q_5), 0.0);  // n_modes = 4
+}
+
+// The whole chain (modal file -> transfer -> one nodal force vector -> Q): rigid modes give the
+// force and moment components, to round-off. Body = (-x_geo, y_geo, -z_geo).
+TEST(AeroFmu, RigidModesGiveTheForceAndMoment) {
+  Fmu f;
+  ASSERT_EQ(f.enter(), fmi2OK);
+  ASSERT_EQ(f.setString(vr::modal_file, rigidModes("rigid")), fmi2OK);
+  ASSERT_EQ(f.setInt(vr::n_modes, 3), fmi2OK);
+  ASSERT_EQ(f.setReal(vr::freestream_alpha, 3 * M_PI / 180), fmi2OK);
+  ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
+  ASSERT_EQ(f.setReal(vr::eta_dot_1, 2.0), fmi2OK);
+  ASSERT_EQ(f.setReal(vr::q, 0.7), fmi2OK);
+  const double Fz = f.real(vr::F_aero_z), Fx = f.real(vr::F_aero_x), My = f.real(vr::M_aero_y);
+  EXPECT_LT(Fz, -1e3);  // lift
+  EXPECT_NEAR(f.real(vr::Q_1), -Fz, 1e-13 * std::abs(Fz));
+  EXPECT_NEAR(f.real(vr::Q_2), -Fx, 1e-13 * std::abs(Fz));
+  EXPECT_NEAR(f.real(vr::Q_3), My, 1e-13 * std::abs(Fz));
+}
+
+TEST(AeroFmu, StateRoundTripIsBitwise) {
+  for (const char* model : {"piston", "euler"}) {
+    Fmu a;
+    ASSERT_EQ(a.enter(), fmi2OK);
+    ASSERT_EQ(a.setString(vr::model, model), fmi2OK);
+    ASSERT_EQ(a.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
+    const bool euler = std::string(model) == "euler";
+    if (euler) {
+      ASSERT_EQ(a.setInt(vr::n_modes, 0), fmi2OK);
+    }
+    ASSERT_EQ(a.exit(), fmi2OK) << a.log.all();
+    // Piston: inputs change every step (the wall bends and pitches); Euler: the fixed wall.
+    auto drive = [&](Fmu& f, int s) {
+      if (euler) return;
+      ASSERT_EQ(f.setReal(vr::eta_1, 0.01 * std::sin(0.3 * s)), fmi2OK);
+      ASSERT_EQ(f.setReal(vr::eta_dot_2, 0.5 * std::cos(0.2 * s)), fmi2OK);
+      ASSERT_EQ(f.setReal(vr::theta, 0.001 * s), fmi2OK);
+    };
+    const double h = 1e-3;
+    for (int s = 0; s < 3; ++s) {
+      drive(a, s);
+      ASSERT_EQ(a.step(s * h, h), fmi2OK) << a.log.all();
+    }
+    fmi2FMUstate state = nullptr;
+    ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
+    size_t size = 0;
+    ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
+    std::vector<char> bytes(size);
+    ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
+    auto run = [&](Fmu& f) {
+      std::vector<std::vector<double>> out;
+      for (int s = 3; s < 6; ++s) {
+        drive(f, s);
+        EXPECT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
+        out.push_back(f.outputs());
+      }
+      return out;
+    };
+    const auto first = run(a);
+    ASSERT_EQ(fmi2SetFMUstate(a.c, state), fmi2OK);
+    EXPECT_EQ(run(a), first) << model << ": restore in the same instance";
+    // A fresh instance with the same parameters, state deserialized into it.
+    Fmu b;
+    ASSERT_EQ(b.enter(), fmi2OK);
+    ASSERT_EQ(b.setString(vr::model, model), fmi2OK);
+    ASSERT_EQ(b.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
+    if (euler) {
+      ASSERT_EQ(b.setInt(vr::n_modes, 0), fmi2OK);
+    }
+    ASSERT_EQ(b.exit(), fmi2OK);
+    fmi2FMUstate sb = nullptr;
+    ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &sb), fmi2OK);
+    ASSERT_EQ(fmi2SetFMUstate(b.c, sb), fmi2OK) << b.log.all();
+    EXPECT_EQ(run(b), first) << model << ": deserialized into another instance";
+    fmi2FreeFMUstate(a.c, &state);
+    fmi2FreeFMUstate(b.c, &sb);
+  }
+}
+
+TEST(AeroFmu, TwoInstancesAreIndependent) {
+  auto make = [](Fmu& f, double alpha) {
+    ASSERT_EQ(f.enter(), fmi2OK);
+    ASSERT_EQ(f.setReal(vr::freestream_alpha, alpha), fmi2OK);
+    ASSERT_EQ(f.exit(), fmi2OK);
+  };
+  auto solo = [&](double alpha) {
+    Fmu f;
+    make(f, alpha);
+    std::vector<std::vector<double>> out;
+    for (int s = 0; s < 4; ++s) {
+      EXPECT_EQ(f.setReal(vr::eta_1, 0.01 * s), fmi2OK);
+      EXPECT_EQ(f.step(s * 0.01, 0.01), fmi2OK);
+      out.push_back(f.outputs());
+    }
+    return out;
+  };
+  const auto ra = solo(0.05), rb = solo(-0.02);
+  Fmu a, b;
+  make(a, 0.05);
+  make(b, -0.02);
+  std::vector<std::vector<double>> oa, ob;
+  for (int s = 0; s < 4; ++s) {
+    ASSERT_EQ(a.setReal(vr::eta_1, 0.01 * s), fmi2OK);
+    ASSERT_EQ(b.setReal(vr::eta_1, 0.01 * s), fmi2OK);
+    ASSERT_EQ(a.step(s * 0.01, 0.01), fmi2OK);
+    ASSERT_EQ(b.step(s * 0.01, 0.01), fmi2OK);
+    oa.push_back(a.outputs());
+    ob.push_back(b.outputs());
+  }
+  EXPECT_EQ(oa, ra);
+  EXPECT_EQ(ob, rb);
+  EXPECT_NE(ra, rb);
+}
+
+// Every bad configuration fails fmi2ExitInitializationMode with fmi2Error and a message naming
+// the file, marker or value.
+TEST(AeroFmu, BadInputIsAnErrorNamingTheCulprit) {
+  struct Case {
+    const char* what;
+    std::function<void(Fmu&)> set;
+    std::string expect;
+  };
+  const std::string garbage = writeFile("garbage.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\nxx\n");
+  const std::string bad_modal = writeFile("bad.modal", "flexflight-modal 1\nnodes 2\n1 0 0 0\n");
+  const std::string far = rigidModes("far", 5.0);
+  const std::vector<Case> cases = {
+      {"missing mesh", [](Fmu& f) { f.setString(vr::mesh_file, "no_such.msh"); }, "no_such.msh"},
+      {"malformed mesh", [&](Fmu& f) { f.setString(vr::mesh_file, garbage); }, garbage},
+      {"missing modal file", [](Fmu& f) { f.setString(vr::modal_file, "no_such.modal"); }, "no_such.modal"},
+      {"malformed modal file", [&](Fmu& f) { f.setString(vr::modal_file, bad_modal); }, bad_modal + ":"},
+      {"unknown wall marker", [](Fmu& f) { f.setString(vr::markers_wall, "wall, canard"); }, "canard"},
+      {"unknown control marker", [](Fmu& f) { f.setString(vr::control_1_marker, "rudder"); }, "rudder"},
+      {"modes not covering the wall",
+       [&](Fmu& f) {
+         f.setString(vr::modal_file, far);
+         f.setInt(vr::n_modes, 3);
+       },
+       "do not cover the wall"},
+      {"mesh in millimetres",
+       [](Fmu& f) {
+         f.setString(vr::mesh_file, FLEXFLIGHT_AERO_MM_MESH);
+         f.setInt(vr::n_modes, 0);
+       },
+       "millimetres"},
+      {"negative temperature",
+       [](Fmu& f) {
+         f.setReal(vr::freestream_p, 1e5);
+         f.setReal(vr::freestream_T, -10);
+       },
+       "freestream.T"},
+      {"altitude beyond the ISA", [](Fmu& f) { f.setReal(vr::freestream_altitude, 25000); }, "freestream.altitude"},
+      {"negative Mach", [](Fmu& f) { f.setReal(vr::freestream_Mach, -2); }, "freestream.Mach"},
+      {"unknown model", [](Fmu& f) { f.setString(vr::model, "navier-stokes"); }, "navier-stokes"},
+      {"bad axes", [](Fmu& f) { f.setString(vr::geometry_axes, "+x +y +y"); }, "geometry.axes"},
+      {"too many modes", [](Fmu& f) { f.setInt(vr::n_modes, 9); }, "n_modes"},
+      {"unset far-field marker (euler)",
+       [](Fmu& f) {
+         f.setString(vr::model, "euler");
+         f.setString(vr::markers_farfield, "");
+       },
+       "farfield"},
+      {"unknown flux (euler)",
+       [](Fmu& f) {
+         f.setString(vr::model, "euler");
+         f.setString(vr::numerics_flux, "hllc");
+       },
+       "hllc"},
+  };
+  for (const Case& c : cases) {
+    Fmu f;
+    ASSERT_EQ(f.enter(), fmi2OK);
+    c.set(f);
+    EXPECT_EQ(f.exit(), fmi2Error) << c.what;
+    EXPECT_TRUE(f.log.contains(c.expect)) << c.what << ": expected '" << c.expect << "' in\n" << f.log.all();
+  }
+}
+
+// Euler through the FMU equals the core run directly (same mesh, options, free stream, steps).
+TEST(AeroFmu, EulerEqualsTheCoreRunDirectly) {
+  Fmu f;
+  ASSERT_EQ(f.enter(), fmi2OK);
+  ASSERT_EQ(f.setString(vr::model, "euler"), fmi2OK);
+  ASSERT_EQ(f.setInt(vr::n_modes, 0), fmi2OK);
+  ASSERT_EQ(f.setInt(vr::numerics_steady_iterations, 80), fmi2OK);
+  ASSERT_EQ(f.setReal(vr::freestream_alpha, 2 * M_PI / 180), fmi2OK);
+  ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
+  const double h = 2e-4;
+  for (int s = 0; s < 3; ++s) ASSERT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
+  EXPECT_GT(f.real(vr::residual_drop), 0.0);
+  int inner = 0;
+  fmi2ValueReference ri = vr::inner_iterations;
+  ASSERT_EQ(fmi2GetInteger(f.c, &ri, 1, &inner), fmi2OK);
+  EXPECT_GE(inner, 1);
+
+  // The core alone: the solver on the same mesh with the options and free stream the
+  // configuration gives, steady solve, 3 dual-time steps, pressure loads on the wall.
+  ae::AeroConfig cfg;
+  cfg.model = "euler";
+  cfg.wall.mesh_file = kRes + "/plate_wing.msh";
+  cfg.wall.axes = "-x +y -z";
+  cfg.wall.c_ref = 0.3;
+  cfg.farfield_markers = {"farfield"};
+  cfg.symmetry_markers = {"symmetry"};
+  cfg.freestream.alpha = 2 * M_PI / 180;
+  cfg.reference.S = 0.3;
+  cfg.reference.c = 0.3;
+  cfg.euler.steady_iterations = 80;
+  ae::EulerModel config_only(cfg, ae::readGmsh(cfg.wall.mesh_file));
+  const ae::AeroInputs in;
+  ae::Solver s(ae::readGmsh(cfg.wall.mesh_file), config_only.solverOptions(), config_only.freeStream(in));
+  s.setBoundary("wall", ae::BoundaryKind::SlipWall);
+  s.setBoundary("farfield", ae::BoundaryKind::FarField);
+  s.setBoundary("symmetry", ae::BoundaryKind::Symmetry);
+  s.solveSteady(80, 6);
+  s.startUnsteady(0);
+  for (int k = 0; k < 3; ++k) s.step(h, 30, 3);
+  const ae::Loads L = s.loads({"wall"}, {0, 0, 0}, cfg.air().p);
+  // Geometry (x aft, z up) to body (x fore, z down).
+  const double F[3] = {-L.force[0], L.force[1], -L.force[2]};
+  const double M[3] = {-L.moment[0], L.moment[1], -L.moment[2]};
+  const double scale = std::abs(F[2]) + std::abs(F[0]);
+  EXPECT_GT(scale, 10.0);
+  const unsigned fv[3] = {vr::F_aero_x, vr::F_aero_y, vr::F_aero_z}, mv[3] = {vr::M_aero_x, vr::M_aero_y, vr::M_aero_z};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(f.real(fv[k]), F[k], 1e-12 * scale) << k;
+    EXPECT_NEAR(f.real(mv[k]), M[k], 1e-12 * scale) << k;
+  }
+}
+
+// The CFD grid does not move yet: a moving or bending wall is refused, not silently ignored.
+TEST(AeroFmu, EulerRefusesAMovingWall) {
+  Fmu f;
+  ASSERT_EQ(f.enter(), fmi2OK);
+  ASSERT_EQ(f.setString(vr::model, "euler"), fmi2OK);
+  ASSERT_EQ(f.setInt(vr::numerics_steady_iterations, 5), fmi2OK);
+  ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
+  ASSERT_EQ(f.setReal(vr::eta_1, 0.01), fmi2OK);
+  EXPECT_EQ(f.step(0.0, 1e-3), fmi2Error);
+  EXPECT_TRUE(f.log.contains("no moving grids")) << f.log.all();
+}
