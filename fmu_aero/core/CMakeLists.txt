@@ -35,7 +35,7 @@ endif()
 
 # The aero models behind the aero FMU (no FMI): the wall surface (body axes, mode shapes,
 # control surfaces), one loads summary, piston theory and the Euler model on the solver above.
-# The modal model file is read with the structure core's reader.
+# The modal model file and its geometry -> body mapping come from flexflight_modal.
 add_library(flexflight_aero_models STATIC
   src/wall.cpp
   src/wall_loads.cpp
@@ -44,4 +44,4 @@ add_library(flexflight_aero_models STATIC
   src/euler_model.cpp)
 target_link_libraries(flexflight_aero_models
   PUBLIC flexflight_aero_core flexflight_common Eigen3::Eigen
-  PRIVATE flexflight_atmosphere flexflight_structure_core)
+  PRIVATE flexflight_atmosphere)

@@ -109,7 +109,7 @@ SolverOptions EulerModel::solverOptions() const {
 FreeStream EulerModel::freeStream(const AeroInputs& in) const {
   // The mesh is in the geometry frame; the air moves at -V_air relative to the body.
   const Vec3 V = airVelocity(in);
-  const GeometryFrame g = GeometryFrame::fromAxes(cfg_.wall.origin, cfg_.wall.axes);
+  const modal::GeometryFrame g = geometryFrame(cfg_.wall.origin, cfg_.wall.axes);
   const Eigen::Vector3d Vg = g.A.transpose() * Eigen::Vector3d(-V[0], -V[1], -V[2]);
   FreeStream inf;
   inf.rho = air_.rho;

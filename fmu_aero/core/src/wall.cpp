@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "flexflight/errors.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 
 namespace flexflight::aero {
 
@@ -43,34 +43,15 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-GeometryFrame GeometryFrame::fromAxes(const Vec3& origin, const std::string& axes) {
-  GeometryFrame g;
-  g.origin = origin;
-  std::istringstream in(axes);
-  std::string tok;
-  int row = 0;
-  g.A.setZero();
-  const auto bad = [&](const std::string& why) {
-    return ConfigurationError("parameter 'geometry.axes' = '" + axes + "': " + why +
-                              " (give body x y z as signed geometry axes, e.g. '-x +y -z')");
-  };
-  while (in >> tok) {
-    if (row == 3) throw bad("more than three axes");
-    if (tok.size() != 2 || (tok[0] != '+' && tok[0] != '-') || tok[1] < 'x' || tok[1] > 'z')
-      throw bad("'" + tok + "' is not one of +x -x +y -y +z -z");
-    g.A(row++, tok[1] - 'x') = tok[0] == '+' ? 1.0 : -1.0;
+modal::GeometryFrame geometryFrame(const Vec3& origin, const std::string& axes) {
+  try {
+    return modal::makeGeometryFrame(ev(origin), axes);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigurationError(std::string("parameter 'geometry.axes': ") + e.what());
   }
-  if (row != 3) throw bad("needs three axes");
-  if (std::fabs(g.A.determinant() - 1.0) > 0.5)
-    throw bad("not a proper rotation (an axis repeats or the frame is left-handed)");
-  return g;
 }
 
-Eigen::Vector3d GeometryFrame::point(const Vec3& r) const {
-  return A * (ev(r) - ev(origin));
-}
-
-Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(GeometryFrame::fromAxes(spec.origin, spec.axes)) {
+Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(geometryFrame(spec.origin, spec.axes)) {
   if (spec.markers.empty())
     throw ConfigurationError("parameter 'markers.wall' is empty: name the wall markers of '" + mesh.source + "'");
   std::vector<char> is_wall(mesh.marker_names.size(), 0);
@@ -104,7 +85,7 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(GeometryFrame::fromA
   }
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (int node : mesh_node_) {
-    const Eigen::Vector3d x = frame_.point(mesh.x[node]);
+    const Eigen::Vector3d x = frame_.point(ev(mesh.x[node]));
     x0_.push_back(av(x));
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
@@ -119,7 +100,7 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(GeometryFrame::fromA
                              fmt(ratio) + "): is the mesh in millimetres? Meshes are in metres (docs/conventions.md)");
   for (std::size_t k = 0; k < spec.controls.size(); ++k) {
     Control c;
-    c.hinge = frame_.point(spec.controls[k].hinge);
+    c.hinge = frame_.point(ev(spec.controls[k].hinge));
     const Eigen::Vector3d axis = ev(spec.controls[k].axis);
     if (control_marker[k] >= 0 && !(axis.norm() > 0))
       throw ConfigurationError("parameter 'control[" + std::to_string(k + 1) +
@@ -149,18 +130,19 @@ void Wall::transferModes(const WallSpec& spec) {
   if (spec.modal_file.empty() || spec.n_modes == 0) return;
   if (spec.transfer != "rigid_link")
     throw ConfigurationError("parameter 'transfer' = '" + spec.transfer + "' is unknown; use rigid_link");
-  structure::ModalModel mm;
+  modal::ModalModel file;
   try {
-    mm = structure::readModalModel(spec.modal_file);
+    file = modal::readModalModel(spec.modal_file);
   } catch (const std::exception& e) {
     throw ConfigurationError(std::string("modal_file: ") + e.what());
   }
-  if (spec.n_modes < 0 || spec.n_modes > mm.nModes())
-    throw ConfigurationError("parameter 'n_modes' = " + std::to_string(spec.n_modes) + " but '" + spec.modal_file +
-                             "' has " + std::to_string(mm.nModes()) + " modes");
-  if (mm.nNodes() == 0) throw ConfigurationError("modal_file '" + spec.modal_file + "' has no nodes");
-  std::vector<Eigen::Vector3d> xs(mm.nNodes());
-  for (int s = 0; s < mm.nNodes(); ++s) xs[s] = frame_.point(av(mm.nodes[s]));
+  if (spec.n_modes < 0 || spec.n_modes > file.nModes())
+    throw ConfigurationError("parameter 'n_modes' = " + std::to_string(spec.n_modes) + " but '" + spec.modal_file + "' has " +
+                             std::to_string(file.nModes()) + " modes");
+  if (file.nNodes() == 0) throw ConfigurationError("modal_file '" + spec.modal_file + "' has no nodes");
+  // Nodes and shapes in body axes, by the same mapping as the mesh (and as the structure FMU's).
+  const modal::ModalModel mm = modal::toBodyFrame(file, frame_);
+  const std::vector<Eigen::Vector3d>& xs = mm.nodes;
   phi_.setZero(3 * nNodes(), spec.n_modes);
   double worst = 0;
   int worst_node = -1;
@@ -175,8 +157,8 @@ void Wall::transferModes(const WallSpec& spec) {
     if (d2 > worst) worst = d2, worst_node = i;
     const Eigen::Vector3d arm = xi - xs[best];
     for (int k = 0; k < spec.n_modes; ++k) {
-      const Eigen::Vector3d u = frame_.A * Eigen::Vector3d(mm.phi.block<3, 1>(6 * best, k));
-      const Eigen::Vector3d th = frame_.A * Eigen::Vector3d(mm.phi.block<3, 1>(6 * best + 3, k));
+      const Eigen::Vector3d u = mm.phi.block<3, 1>(6 * best, k);
+      const Eigen::Vector3d th = mm.phi.block<3, 1>(6 * best + 3, k);
       phi_.block<3, 1>(3 * i, k) = u + th.cross(arm);
     }
   }
@@ -184,7 +166,7 @@ void Wall::transferModes(const WallSpec& spec) {
   const double bound = 0.25 * extent_;
   if (std::sqrt(worst) > bound)
     throw ConfigurationError("modal_file '" + spec.modal_file + "': its nodes do not cover the wall: wall node at " +
-                             fmtPoint(frame_.A.transpose() * ev(x0_[worst_node]) + ev(frame_.origin)) +
+                             fmtPoint(frame_.A.transpose() * ev(x0_[worst_node]) + frame_.origin) +
                              " (geometry frame) is " + fmt(std::sqrt(worst)) +
                              " m from the nearest structural node, more than " + fmt(bound) +
                              " m (a quarter of the wall's size); check geometry.origin/axes and the units");

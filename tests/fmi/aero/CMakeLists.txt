@@ -8,7 +8,7 @@ add_custom_command(OUTPUT ${mm_mesh}
   DEPENDS ${PROJECT_SOURCE_DIR}/examples/plate_wing/plate_wing.geo VERBATIM)
 add_custom_target(aero_fmu_test_meshes DEPENDS ${mm_mesh})
 add_executable(aero_fmu_tests aero_fmu_tests.cpp)
-target_link_libraries(aero_fmu_tests PRIVATE aero_model flexflight_aero_models flexflight_structure_core GTest::gtest_main)
+target_link_libraries(aero_fmu_tests PRIVATE aero_model flexflight_aero_models flexflight_modal GTest::gtest_main)
 target_include_directories(aero_fmu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(aero_fmu_tests PRIVATE
   FLEXFLIGHT_AERO_RESOURCES="${CMAKE_BINARY_DIR}/fmu_aero/fmu"

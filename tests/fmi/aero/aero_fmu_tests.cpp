@@ -3,6 +3,7 @@
 // trips, independent instances, bad input, and the Euler model against the core run directly.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -11,12 +12,12 @@
 #include "aero_variables.hpp"
 #include "flexflight/aero/euler_model.hpp"
 #include "flexflight/atmosphere.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 #include "fmi2/fmi2Functions.h"
 #include "fmi_test_log.hpp"
 
 namespace vr = flexflight::fmu::aero::vr;
-namespace st = flexflight::structure;
+namespace st = flexflight::modal;
 namespace ae = flexflight::aero;
 
 namespace {

@@ -3,12 +3,13 @@
 // side (air at +z) have their own nodes; faces are oriented outward of the fluid.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 
 #include "flexflight/aero/mesh.hpp"
 #include "flexflight/aero/piston.hpp"
-#include "flexflight/structure/modal_model.hpp"
+#include "flexflight/modal/modal_model.hpp"
 
 namespace fftest {
 
@@ -59,7 +60,7 @@ inline ae::AeroConfig plateConfig(double M, double alpha, int order, bool van_dy
 // about the y axis through the origin (translations theta x r, rotations theta), on a 3 x 3 grid
 // of structural nodes in the plate's plane.
 inline std::string rigidModesFile(const std::string& name) {
-  namespace st = flexflight::structure;
+  namespace st = flexflight::modal;
   st::ModalModel m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {

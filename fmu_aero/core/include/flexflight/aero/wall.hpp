@@ -9,19 +9,9 @@
 #include <vector>
 
 #include "flexflight/aero/mesh.hpp"
+#include "flexflight/modal/geometry_frame.hpp"
 
 namespace flexflight::aero {
-
-/// Geometry frame -> body frame: r_b = A (r_geo - origin); vectors transform with A.
-struct GeometryFrame {
-  Vec3 origin{0, 0, 0};
-  Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
-  /// From `geometry.axes` ("-x +y -z": body x y z as signed geometry axes); throws
-  /// ConfigurationError naming the text unless it is a proper signed permutation.
-  static GeometryFrame fromAxes(const Vec3& origin, const std::string& axes);
-  Eigen::Vector3d point(const Vec3& r_geo) const;
-  Eigen::Vector3d vector(const Eigen::Vector3d& v_geo) const { return A * v_geo; }
-};
 
 struct ControlSpec {
   std::string marker;   ///< wall marker that rotates
@@ -72,7 +62,8 @@ class Wall {
   const std::vector<Vec3>& referencePositions() const { return x0_; }
   /// Mode shapes at the wall nodes, body axes: rows 3 i .. 3 i + 2 of node i.
   const Eigen::MatrixXd& modeShapes() const { return phi_; }
-  const GeometryFrame& frame() const { return frame_; }
+  /// Geometry -> body mapping (r_b = A (r_geo - origin)) of the mesh and the modal model file.
+  const modal::GeometryFrame& frame() const { return frame_; }
   int nControls() const { return static_cast<int>(controls_.size()); }
   double extent() const { return extent_; }
 
@@ -89,7 +80,7 @@ class Wall {
   };
   void transferModes(const WallSpec& spec);
 
-  GeometryFrame frame_;
+  modal::GeometryFrame frame_;
   std::vector<int> mesh_node_, wall_of_mesh_;
   std::vector<Vec3> x0_;
   std::vector<int> face_ptr_{0}, face_nodes_;
@@ -100,5 +91,8 @@ class Wall {
 
 /// Splits "a, b,c" into names (empty entries dropped).
 std::vector<std::string> splitList(const std::string& s);
+
+/// The geometry frame of origin and geometry.axes; ConfigurationError naming the parameter.
+modal::GeometryFrame geometryFrame(const Vec3& origin, const std::string& axes);
 
 }  // namespace flexflight::aero
