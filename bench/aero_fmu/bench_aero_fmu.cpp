@@ -1,0 +1,123 @@
+// Timed driver (not a test): what one fmi2DoStep of the aero FMU costs.
+//   piston: doStep on the packaged wing with changing modal inputs (the macro-step cost of the
+//           aero side of a coupled run);
+//   euler:  doStep (one dual-time physical step, a fixed number of inner iterations) against the
+//           core's Solver::step on an identical solver, interleaved; the difference is the FMU's
+//           overhead (the state copy that keeps the step retryable, loads transfer, outputs).
+// usage: bench_aero_fmu [mesh.msh] [--inner N] [--steps N] [--threads N]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "aero_variables.hpp"
+#include "flexflight/aero/euler_model.hpp"
+#include "fmi2/fmi2Functions.h"
+
+namespace vr = flexflight::fmu::aero::vr;
+namespace ae = flexflight::aero;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+void quietLogger(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...) {}
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+struct Fmu {
+  fmi2CallbackFunctions cb{quietLogger, nullptr, nullptr, nullptr, nullptr};
+  fmi2Component c;
+  Fmu() {
+    const std::string uri = std::string("file://") + FLEXFLIGHT_AERO_RESOURCES;
+    c = fmi2Instantiate("bench", fmi2CoSimulation, vr::kGuid, uri.c_str(), &cb, fmi2False, fmi2False);
+    fmi2SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0);
+    fmi2EnterInitializationMode(c);
+  }
+  ~Fmu() { fmi2FreeInstance(c); }
+  void str(fmi2ValueReference r, const std::string& v) {
+    const char* s = v.c_str();
+    fmi2SetString(c, &r, 1, &s);
+  }
+  void integer(fmi2ValueReference r, int v) { fmi2SetInteger(c, &r, 1, &v); }
+  void real(fmi2ValueReference r, double v) { fmi2SetReal(c, &r, 1, &v); }
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mesh = std::string(FLEXFLIGHT_AERO_RESOURCES) + "/plate_wing.msh";
+  int inner = 10, steps = 20, threads = 1;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--inner") && k + 1 < argc) inner = std::atoi(argv[++k]);
+    else if (!std::strcmp(argv[k], "--steps") && k + 1 < argc) steps = std::atoi(argv[++k]);
+    else if (!std::strcmp(argv[k], "--threads") && k + 1 < argc) threads = std::atoi(argv[++k]);
+    else mesh = argv[k];
+  }
+
+  // --- piston: the default FMU, modal inputs changing every step ---
+  {
+    Fmu f;
+    if (fmi2ExitInitializationMode(f.c) != fmi2OK) return 1;
+    const int n = 2000;
+    const double h = 1e-3;
+    const auto t0 = Clock::now();
+    for (int s = 0; s < n; ++s) {
+      f.real(vr::eta_1, 1e-3 * s);
+      f.real(vr::eta_dot_1, 0.1);
+      fmi2DoStep(f.c, s * h, h, fmi2True);
+    }
+    const double dt = seconds(t0, Clock::now()) / n;
+    std::printf("piston: doStep %.1f us (packaged wing, 4 modes); 1 s of simulated time at h = 1 ms: %.3f s\n", 1e6 * dt, 1000 * dt);
+  }
+
+  // --- euler: FMU doStep against the core's Solver::step ---
+  Fmu f;
+  f.str(vr::model, "euler");
+  f.str(vr::mesh_file, mesh);
+  f.integer(vr::n_modes, 0);
+  f.integer(vr::numerics_steady_iterations, 100);
+  f.integer(vr::numerics_max_inner_iterations, inner);
+  f.real(vr::numerics_residual_drop, 30.0);  // never reached: exactly `inner` iterations per step
+  f.integer(vr::numerics_threads, threads);
+  if (fmi2ExitInitializationMode(f.c) != fmi2OK) {
+    std::fprintf(stderr, "bench_aero_fmu: euler initialization failed\n");
+    return 1;
+  }
+  ae::AeroConfig cfg;
+  cfg.model = "euler";
+  cfg.wall.mesh_file = mesh;
+  cfg.wall.axes = "-x +y -z";
+  cfg.wall.c_ref = 0.3;
+  cfg.farfield_markers = {"farfield"};
+  cfg.symmetry_markers = {"symmetry"};
+  cfg.reference.S = cfg.reference.c = 0.3;
+  cfg.euler.threads = threads;
+  ae::EulerModel config_only(cfg, ae::readGmsh(mesh));
+  ae::Solver s(ae::readGmsh(mesh), config_only.solverOptions(), config_only.freeStream(ae::AeroInputs{}));
+  s.setBoundary("wall", ae::BoundaryKind::SlipWall);
+  s.setBoundary("farfield", ae::BoundaryKind::FarField);
+  s.setBoundary("symmetry", ae::BoundaryKind::Symmetry);
+  s.solveSteady(100, 6);
+  s.startUnsteady(0);
+  const double h = 1e-4;
+  std::vector<double> t_fmu, t_core;
+  for (int k = 0; k < steps; ++k) {
+    auto a = Clock::now();
+    if (fmi2DoStep(f.c, k * h, h, fmi2True) != fmi2OK) return 1;
+    auto b = Clock::now();
+    s.step(h, inner, 30.0);
+    auto c = Clock::now();
+    t_fmu.push_back(seconds(a, b));
+    t_core.push_back(seconds(b, c));
+  }
+  std::sort(t_fmu.begin(), t_fmu.end());
+  std::sort(t_core.begin(), t_core.end());
+  const double fmu = t_fmu[t_fmu.size() / 2], core = t_core[t_core.size() / 2];
+  const int cells = s.mesh().nCells(), nodes = s.mesh().nNodes();
+  std::printf("euler: %d cells, %d nodes, %d inner iterations per step, %d thread(s), median of %d steps\n", cells, nodes, inner, threads, steps);
+  std::printf("euler: FMU doStep %.3f ms, core Solver::step %.3f ms; per cell %.3f us (FMU) %.3f us (core)\n", 1e3 * fmu, 1e3 * core,
+              1e6 * fmu / cells, 1e6 * core / cells);
+  std::printf("euler: FMU overhead %.2f %% of the step\n", 100 * (fmu - core) / fmu);
+  return 0;
+}
