@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "aero_variables.hpp"
-#include "flexflight/aero/euler_model.hpp"
+#include "flexflight/aero/aero_model.hpp"
+#include "flexflight/aero/solver.hpp"
 #include "fmi2/fmi2Functions.h"
 
 namespace vr = flexflight::fmu::aero::vr;
@@ -84,20 +85,25 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_aero_fmu: euler initialization failed\n");
     return 1;
   }
+  // The core alone, as the model sets it up: grid in body axes (A = diag(-1, 1, -1)), the air
+  // streaming at -V along body x.
   ae::AeroConfig cfg;
-  cfg.model = "euler";
-  cfg.wall.mesh_file = mesh;
-  cfg.wall.axes = "-x +y -z";
-  cfg.wall.c_ref = 0.3;
-  cfg.farfield_markers = {"farfield"};
-  cfg.symmetry_markers = {"symmetry"};
-  cfg.reference.S = cfg.reference.c = 0.3;
-  cfg.euler.threads = threads;
-  ae::EulerModel config_only(cfg, ae::readGmsh(mesh));
-  ae::Solver s(ae::readGmsh(mesh), config_only.solverOptions(), config_only.freeStream(ae::AeroInputs{}));
+  const ae::Air air = cfg.air();
+  ae::SolverOptions opt;
+  opt.ref_length = 0.3;
+  opt.threads = threads;
+  ae::FreeStream inf;
+  inf.rho = air.rho;
+  inf.p = air.p;
+  inf.V = {-air.V, 0.0, 0.0};
+  ae::Solver s(ae::readGmsh(mesh), opt, inf);
   s.setBoundary("wall", ae::BoundaryKind::SlipWall);
   s.setBoundary("farfield", ae::BoundaryKind::FarField);
   s.setBoundary("symmetry", ae::BoundaryKind::Symmetry);
+  std::vector<double> xb;
+  for (const ae::Vec3& x : s.mesh().x) xb.insert(xb.end(), {-x[0], x[1], -x[2]});
+  s.setNodePositions(xb);
+  s.initializeFreeStream();
   s.solveSteady(100, 6);
   s.startUnsteady(0);
   const double h = 1e-4;
@@ -106,6 +112,7 @@ int main(int argc, char** argv) {
     auto a = Clock::now();
     if (fmi2DoStep(f.c, k * h, h, fmi2True) != fmi2OK) return 1;
     auto b = Clock::now();
+    s.setNextRigidTransform(ae::RigidTransform{});  // what the model does for a vehicle at rest
     s.step(h, inner, 30.0);
     auto c = Clock::now();
     t_fmu.push_back(seconds(a, b));

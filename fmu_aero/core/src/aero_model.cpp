@@ -62,18 +62,24 @@ AeroModel::AeroModel(const AeroConfig& cfg, std::shared_ptr<const Wall> wall)
                              ", 'b_ref' = " + num(r.b) + " must be > 0");
 }
 
-Vec3 AeroModel::airVelocity(const AeroInputs& in) const {
-  if (cfg_.velocity_source == VelocitySource::Inputs) return in.V_c;
-  // The stream is fixed in G: the body's velocity through it, V d_G, seen in body axes
-  // (C_gb = Rz(psi) Ry(theta) Rx(phi), v_b = C_gb^T v_G), plus the body's own motion.
+Eigen::Matrix3d AeroModel::attitude(const Vec3& e) {
+  return (Eigen::AngleAxisd(e[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(e[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d AeroModel::windVelocity() const {
+  if (cfg_.velocity_source == VelocitySource::Inputs) return Eigen::Vector3d::Zero();
+  // The stream is fixed in G; the air moves past a body at rest at -V d.
   const double al = cfg_.freestream.alpha, be = cfg_.freestream.beta;
   const Eigen::Vector3d d(std::cos(al) * std::cos(be), std::sin(be), std::sin(al) * std::cos(be));
-  const Eigen::Matrix3d C = (Eigen::AngleAxisd(in.euler[2], Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(in.euler[1], Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(in.euler[0], Eigen::Vector3d::UnitX()))
-                                .toRotationMatrix();
-  const Eigen::Vector3d v = C.transpose() * (air_.V * d);
-  return {v(0) + in.V_c[0], v(1) + in.V_c[1], v(2) + in.V_c[2]};
+  return -air_.V * d;
+}
+
+Vec3 AeroModel::airVelocity(const AeroInputs& in) const {
+  // The body's velocity through the air, in body axes: its own motion minus the wind.
+  const Eigen::Vector3d v = Eigen::Vector3d(in.V_c[0], in.V_c[1], in.V_c[2]) - attitude(in.euler).transpose() * windVelocity();
+  return {v(0), v(1), v(2)};
 }
 
 WallState AeroModel::wallState(const AeroInputs& in) const {

@@ -1,5 +1,5 @@
-// The Euler model: Solver set-up from the configuration, steady initialization, dual-time steps,
-// loads on the wall, FMU state and restart files.
+// The Euler model: Solver set-up from the configuration, rigid placement of the grid, steady
+// initialization, dual-time steps, loads on the wall, FMU state and restart files.
 #include "flexflight/aero/euler_model.hpp"
 
 #include <cmath>
@@ -17,20 +17,6 @@ namespace {
 constexpr char kRestartMagic[] = "flexflight-aero-restart 1\n";
 using Reader = ByteReader<ConfigurationError>;
 
-void putFlow(ByteWriter& w, const Solver::TimeState& s) {
-  for (const auto* v : {&s.U, &s.U_n, &s.U_nm1, &s.vol_n, &s.vol_nm1, &s.xyz, &s.vg_n, &s.bv_vg_n}) w.put(*v);
-  w.put(s.time);
-  w.put(s.dt_prev);
-  w.put(s.n_steps);
-}
-Solver::TimeState getFlow(Reader& r) {
-  Solver::TimeState s;
-  for (auto* v : {&s.U, &s.U_n, &s.U_nm1, &s.vol_n, &s.vol_nm1, &s.xyz, &s.vg_n, &s.bv_vg_n}) r.get(*v);
-  r.get(s.time);
-  r.get(s.dt_prev);
-  r.get(s.n_steps);
-  return s;
-}
 void putInputs(ByteWriter& w, const AeroInputs& in) {
   for (const Vec3* v : {&in.R, &in.euler, &in.V_c, &in.omega}) w.put(*v);
   w.put(in.eta);
@@ -45,25 +31,33 @@ AeroInputs getInputs(Reader& r) {
   r.get(in.delta);
   return in;
 }
+Eigen::Matrix3d matrix(const RigidTransform& T) {
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = T.R[i];
+  return R;
+}
+RigidTransform transform(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+  RigidTransform T;
+  for (int i = 0; i < 9; ++i) T.R[i] = R(i / 3, i % 3);
+  T.t = {t(0), t(1), t(2)};
+  return T;
+}
 }  // namespace
 
 EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullptr), mesh_(std::move(mesh)) {
   const EulerOptions& e = cfg.euler;
   if (e.linear_solver != "lusgs")
     throw ConfigurationError("parameter 'numerics.linear_solver' = '" + e.linear_solver + "' is unknown; use lusgs");
-  if (e.order != 1 && e.order != 2)
-    throw ConfigurationError("parameter 'numerics.order' = " + std::to_string(e.order) + " must be 1 or 2");
-  if (e.threads < 1)
-    throw ConfigurationError("parameter 'numerics.threads' = " + std::to_string(e.threads) + " must be >= 1");
+  if (e.order != 1 && e.order != 2) throw ConfigurationError("parameter 'numerics.order' = " + std::to_string(e.order) + " must be 1 or 2");
+  if (e.threads < 1) throw ConfigurationError("parameter 'numerics.threads' = " + std::to_string(e.threads) + " must be >= 1");
   if (e.max_inner < 1) throw ConfigurationError("parameter 'numerics.max_inner_iterations' must be >= 1");
   if (e.steady_iterations < 0) throw ConfigurationError("parameter 'numerics.steady_iterations' must be >= 0");
-  if (!(e.cfl > 0) || !(e.cfl_inner > 0))
-    throw ConfigurationError("parameters 'numerics.cfl' and 'numerics.cfl_inner' must be > 0");
+  if (!(e.cfl > 0) || !(e.cfl_inner > 0)) throw ConfigurationError("parameters 'numerics.cfl' and 'numerics.cfl_inner' must be > 0");
   if (!(e.residual_drop > 0) || !(e.steady_residual_drop > 0))
     throw ConfigurationError("parameters 'numerics.residual_drop' and 'numerics.steady_residual_drop' must be > 0");
   try {
     fluxSchemeFromName(e.flux);
-  } catch (const std::invalid_argument& x) {
+  } catch (const std::exception& x) {
     throw ConfigurationError(std::string("parameter 'numerics.flux': ") + x.what());
   }
   // Every marker of the mesh needs a boundary condition; every named marker must exist.
@@ -85,12 +79,9 @@ EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullpt
   assign(wall_markers_, "markers.wall", 0);
   for (std::size_t m = 0; m < kind.size(); ++m) {
     if (kind[m] < 0)
-      throw ConfigurationError(
-          "mesh '" + mesh_.source + "': marker '" + mesh_.marker_names[m] +
-          "' has no boundary condition; list it in markers.wall, markers.farfield or markers.symmetry");
-    kinds_.push_back(kind[m] == 0   ? BoundaryKind::SlipWall
-                     : kind[m] == 1 ? BoundaryKind::FarField
-                                    : BoundaryKind::Symmetry);
+      throw ConfigurationError("mesh '" + mesh_.source + "': marker '" + mesh_.marker_names[m] +
+                               "' has no boundary condition; list it in markers.wall, markers.farfield or markers.symmetry");
+    kinds_.push_back(kind[m] == 0 ? BoundaryKind::SlipWall : kind[m] == 1 ? BoundaryKind::FarField : BoundaryKind::Symmetry);
   }
 }
 
@@ -106,24 +97,36 @@ SolverOptions EulerModel::solverOptions() const {
   return opt;
 }
 
-FreeStream EulerModel::freeStream(const AeroInputs& in) const {
-  // The mesh is in the geometry frame; the air moves at -V_air relative to the body.
-  const Vec3 V = airVelocity(in);
+RigidTransform EulerModel::placement(const AeroInputs& in) const {
+  // x_G = R + C_gb r_b = R + C_gb A (x_geo - origin).
   const modal::GeometryFrame g = geometryFrame(cfg_.wall.origin, cfg_.wall.axes);
-  const Eigen::Vector3d Vg = g.A.transpose() * Eigen::Vector3d(-V[0], -V[1], -V[2]);
-  FreeStream inf;
-  inf.rho = air_.rho;
-  inf.p = air_.p;
-  inf.V = {Vg(0), Vg(1), Vg(2)};
-  return inf;
+  const Eigen::Matrix3d CA = attitude(in.euler) * g.A;
+  return transform(CA, Eigen::Vector3d(in.R[0], in.R[1], in.R[2]) - CA * g.origin);
 }
 
 void EulerModel::prepare(const AeroInputs& in) {
-  initial_ = in;
-  solver_ = std::make_unique<Solver>(mesh_, solverOptions(), freeStream(in));
+  initial_ = current_ = in;
+  // The steady initialization sees the air relative to the body at its initial velocity (the
+  // grid does not move in pseudo time); the unsteady steps see the wind, the grid moving.
+  const Eigen::Vector3d Vb = attitude(in.euler) * Eigen::Vector3d(in.V_c[0], in.V_c[1], in.V_c[2]);
+  const Eigen::Vector3d V = windVelocity() - Vb;
+  FreeStream inf;
+  inf.rho = air_.rho;
+  inf.p = air_.p;
+  inf.V = {V(0), V(1), V(2)};
+  solver_ = std::make_unique<Solver>(mesh_, solverOptions(), inf);
   for (std::size_t m = 0; m < kinds_.size(); ++m) solver_->setBoundary(mesh_.marker_names[m], kinds_[m]);
   // The wall of the solver's (renumbered) mesh, so that wall node i is solver node meshNode(i).
   wall_ = std::make_shared<const Wall>(solver_->mesh(), cfg_.wall);
+  T0_ = placement(in);
+  const std::vector<Vec3>& x = solver_->mesh().x;
+  std::vector<double> xg(3 * x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vec3 y = T0_.apply(x[i]);
+    for (int k = 0; k < 3; ++k) xg[3 * i + k] = y[k];
+  }
+  solver_->setNodePositions(xg);
+  solver_->initializeFreeStream();
 }
 
 AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
@@ -139,7 +142,7 @@ AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
       throw ConfigurationError("restart_file '" + e.restart_file + "' is not a FlexFlight aero restart file");
     Reader r(bytes.data() + nm, bytes.size() - nm, "restart_file '" + e.restart_file + "'");
     try {
-      solver_->loadState(getFlow(r));
+      solver_->loadState(Solver::TimeState::read(r));
     } catch (const std::invalid_argument& x) {
       throw ConfigurationError("restart_file '" + e.restart_file + "': " + x.what());
     }
@@ -155,43 +158,54 @@ AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
     last_inner_ = r.iterations;
     last_drop_ = r.residual > 0 && r.residual0 > 0 ? std::log10(r.residual0 / r.residual) : 0.0;
     if (!r.converged)
-      warn("euler: the steady initialization stopped after " + std::to_string(r.iterations) +
-           " iterations with a residual drop of " + std::to_string(last_drop_) + " decades (asked " +
-           std::to_string(e.steady_residual_drop) + ")");
+      warn("euler: the steady initialization stopped after " + std::to_string(r.iterations) + " iterations with a residual drop of " +
+           std::to_string(last_drop_) + " decades (asked " + std::to_string(e.steady_residual_drop) + ")");
   }
+  // From here on the grid moves through the air: Galilean shift of the state by the body's
+  // velocity, and the free stream becomes the wind (the same flow seen from G).
+  const Eigen::Vector3d Vb = attitude(in.euler) * Eigen::Vector3d(in.V_c[0], in.V_c[1], in.V_c[2]);
+  if (Vb.squaredNorm() > 0) {
+    std::vector<double> U = solver_->state();
+    for (std::size_t i = 0; i < U.size(); i += kNVar) {
+      const double rho = U[i];
+      const Eigen::Vector3d m(U[i + 1], U[i + 2], U[i + 3]);
+      U[i + 4] += m.dot(Vb) + 0.5 * rho * Vb.squaredNorm();
+      for (int k = 0; k < 3; ++k) U[i + 1 + k] += rho * Vb(k);
+    }
+    solver_->setState(U);
+  }
+  FreeStream wind = solver_->freeStream();
+  const Eigen::Vector3d W = windVelocity();
+  wind.V = {W(0), W(1), W(2)};
+  solver_->setFreeStream(wind);
   solver_->startUnsteady(t0);
   writeOutput("0");
   return outputs();
 }
 
-void EulerModel::checkFixedWall(const AeroInputs& in) const {
-  const Vec3 V0 = airVelocity(initial_), V = airVelocity(in);
-  if (V != V0 || in.omega != initial_.omega || in.eta != initial_.eta || in.eta_dot != initial_.eta_dot ||
-      in.delta != initial_.delta)
+void EulerModel::checkRigidWall(const AeroInputs& in) const {
+  if (in.eta != initial_.eta || in.eta_dot != initial_.eta_dot || in.delta != initial_.delta)
     throw ConfigurationError(
-        "model 'euler': the inputs move or deform the wall (flight state, eta, eta_dot or delta changed since "
-        "initialization), but the CFD core has no moving grids yet; use model = piston for a moving or flexible wall");
+        "model 'euler': eta, eta_dot or delta changed since initialization, but the CFD grid does not deform yet "
+        "(rigid motion only); use model = piston for a flexible wall or moving control surfaces");
 }
 
 AeroOutputs EulerModel::step(double t, double dt, const AeroInputs& in) {
-  checkFixedWall(in);
+  checkRigidWall(in);
   const EulerOptions& e = cfg_.euler;
-  // The state before the step, so that a failed step leaves it (the master may retry).
-  const Solver::TimeState before = solver_->saveState();
+  // The grid at t + dt: the rigid placement relative to the reference grid (placed at T0).
+  const RigidTransform T = placement(in);
+  const Eigen::Matrix3d R = matrix(T) * matrix(T0_).transpose();
+  const Eigen::Vector3d t0(T0_.t[0], T0_.t[1], T0_.t[2]);
+  solver_->setNextRigidTransform(transform(R, Eigen::Vector3d(T.t[0], T.t[1], T.t[2]) - R * t0));
   Solver::StepResult r;
   try {
     r = solver_->step(dt, e.max_inner, e.residual_drop);
-  } catch (const std::runtime_error& x) {
-    solver_->loadState(before);
-    throw StepFailure(std::string("euler: ") + x.what() + " (step from t = " + std::to_string(t) +
-                      " s, dt = " + std::to_string(dt) + " s)");
+  } catch (const StepFailure& x) {
+    // The solver kept the state and grid of before the step.
+    throw StepFailure(std::string("euler: ") + x.what() + " (step from t = " + std::to_string(t) + " s, dt = " + std::to_string(dt) + " s)");
   }
-  if (!(r.residual <= r.residual0)) {
-    solver_->loadState(before);
-    throw StepFailure("euler: the inner iterations diverged in the step from t = " + std::to_string(t) +
-                      " s (residual " + std::to_string(r.residual0) + " -> " + std::to_string(r.residual) +
-                      "); reduce dt or numerics.cfl_inner");
-  }
+  current_ = in;
   last_inner_ = r.inner;
   last_drop_ = r.residual > 0 ? std::log10(r.residual0 / r.residual) : e.residual_drop;
   ++steps_;
@@ -202,9 +216,9 @@ AeroOutputs EulerModel::step(double t, double dt, const AeroInputs& in) {
 std::vector<Vec3> EulerModel::nodalForces() const {
   const Loads L = solver_->loads(wall_markers_, Vec3{0, 0, 0}, air_.p);
   std::vector<Vec3> f(wall_->nNodes(), Vec3{0, 0, 0});
-  const Eigen::Matrix3d& A = wall_->frame().A;
+  const Eigen::Matrix3d Cbg = attitude(current_.euler).transpose();  // G -> body
   for (std::size_t k = 0; k < L.nodes.size(); ++k) {
-    const Eigen::Vector3d fb = A * Eigen::Vector3d(L.node_force[k][0], L.node_force[k][1], L.node_force[k][2]);
+    const Eigen::Vector3d fb = Cbg * Eigen::Vector3d(L.node_force[k][0], L.node_force[k][1], L.node_force[k][2]);
     Vec3& fi = f[wall_->wallNode(L.nodes[k])];
     for (int c = 0; c < 3; ++c) fi[c] += fb(c);
   }
@@ -212,20 +226,19 @@ std::vector<Vec3> EulerModel::nodalForces() const {
 }
 
 AeroOutputs EulerModel::outputs() const {
-  AeroOutputs o = summarize(wallState(initial_), nodalForces(), initial_);
+  AeroOutputs o = summarize(wallState(current_), nodalForces(), current_);
   o.inner_iterations = last_inner_;
   o.residual_drop = last_drop_;
   return o;
 }
 
-AeroOutputs EulerModel::evaluate(const AeroInputs&) const {
-  return outputs();
-}
+AeroOutputs EulerModel::evaluate(const AeroInputs&) const { return outputs(); }
 
 std::vector<std::uint8_t> EulerModel::saveState() const {
   ByteWriter w;
   putInputs(w, initial_);
-  putFlow(w, solver_->saveState());
+  putInputs(w, current_);
+  solver_->saveState().write(w);
   w.put(last_inner_);
   w.put(last_drop_);
   w.put(steps_);
@@ -234,14 +247,21 @@ std::vector<std::uint8_t> EulerModel::saveState() const {
 
 void EulerModel::loadState(const std::vector<std::uint8_t>& bytes) {
   Reader r(bytes.data(), bytes.size(), "euler model state");
-  const AeroInputs in = getInputs(r);
-  if (!solver_ || airVelocity(in) != airVelocity(initial_)) prepare(in);  // a fresh instance
-  initial_ = in;
+  const AeroInputs first = getInputs(r);
+  const AeroInputs now = getInputs(r);
+  // A fresh instance, or one initialized for other inputs: place the reference grid as then.
+  if (!solver_ || first.R != initial_.R || first.euler != initial_.euler || first.V_c != initial_.V_c) prepare(first);
+  initial_ = first;
+  current_ = now;
   try {
-    solver_->loadState(getFlow(r));
+    solver_->loadState(Solver::TimeState::read(r));
   } catch (const std::invalid_argument& x) {
     throw ConfigurationError(std::string("euler model state: ") + x.what());
   }
+  FreeStream wind = solver_->freeStream();
+  const Eigen::Vector3d W = windVelocity();
+  wind.V = {W(0), W(1), W(2)};
+  solver_->setFreeStream(wind);
   r.get(last_inner_);
   r.get(last_drop_);
   r.get(steps_);
@@ -250,7 +270,7 @@ void EulerModel::loadState(const std::vector<std::uint8_t>& bytes) {
 void EulerModel::writeRestart(const std::string& path) const {
   ByteWriter w;
   w.putBytes(kRestartMagic, sizeof(kRestartMagic) - 1);
-  putFlow(w, solver_->saveState());
+  solver_->saveState().write(w);
   std::ofstream f(path, std::ios::binary);
   f.write(reinterpret_cast<const char*>(w.bytes().data()), static_cast<std::streamsize>(w.bytes().size()));
   if (!f) throw ConfigurationError("output.directory: cannot write '" + path + "'");
@@ -264,7 +284,7 @@ void EulerModel::writeOutput(const std::string& tag) const {
   writeRestart(dir + "/restart_" + tag + ".bin");
   std::vector<double> dp(wall_->nNodes());
   for (int i = 0; i < wall_->nNodes(); ++i) dp[i] = solver_->pressure(wall_->meshNode(i)) - air_.p;
-  writeSurfaceCsv("surface_" + tag + ".csv", wallState(initial_), dp);
+  writeSurfaceCsv("surface_" + tag + ".csv", wallState(current_), dp);
 }
 
 }  // namespace flexflight::aero

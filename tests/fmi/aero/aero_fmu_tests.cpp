@@ -4,13 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "aero_variables.hpp"
-#include "flexflight/aero/euler_model.hpp"
+#include "flexflight/aero/solver.hpp"
+#include "flexflight/aero/aero_model.hpp"
 #include "flexflight/atmosphere.hpp"
 #include "flexflight/modal/modal_model.hpp"
 #include "fmi2/fmi2Functions.h"
@@ -171,12 +173,13 @@ TEST(AeroFmu, StateRoundTripIsBitwise) {
       ASSERT_EQ(a.setInt(vr::n_modes, 0), fmi2OK);
     }
     ASSERT_EQ(a.exit(), fmi2OK) << a.log.all();
-    // Piston: inputs change every step (the wall bends and pitches); Euler: the fixed wall.
+    // Inputs change every step: the wall pitches (the grid moves for Euler) and, for piston,
+    // bends.
     auto drive = [&](Fmu& f, int s) {
+      ASSERT_EQ(f.setReal(vr::theta, 0.001 * s), fmi2OK);
       if (euler) return;
       ASSERT_EQ(f.setReal(vr::eta_1, 0.01 * std::sin(0.3 * s)), fmi2OK);
       ASSERT_EQ(f.setReal(vr::eta_dot_2, 0.5 * std::cos(0.2 * s)), fmi2OK);
-      ASSERT_EQ(f.setReal(vr::theta, 0.001 * s), fmi2OK);
     };
     const double h = 1e-3;
     for (int s = 0; s < 3; ++s) {
@@ -317,49 +320,60 @@ TEST(AeroFmu, BadInputIsAnErrorNamingTheCulprit) {
   }
 }
 
-// Euler through the FMU equals the core run directly (same mesh, options, free stream, steps).
+// Euler through the FMU equals the core run directly (same mesh, options, free stream, motion):
+// steady flow at 2 deg in a stream fixed in G, then the wing pitching by theta(t) (the flight
+// FMU's attitude output), the grid placed rigidly by the core's ALE step.
 TEST(AeroFmu, EulerEqualsTheCoreRunDirectly) {
+  const double alpha = 2 * M_PI / 180, h = 2e-4;
+  const auto theta = [](int k) { return 0.01 * std::sin(0.5 * k); };
   Fmu f;
   ASSERT_EQ(f.enter(), fmi2OK);
   ASSERT_EQ(f.setString(vr::model, "euler"), fmi2OK);
   ASSERT_EQ(f.setInt(vr::n_modes, 0), fmi2OK);
   ASSERT_EQ(f.setInt(vr::numerics_steady_iterations, 80), fmi2OK);
-  ASSERT_EQ(f.setReal(vr::freestream_alpha, 2 * M_PI / 180), fmi2OK);
+  ASSERT_EQ(f.setReal(vr::freestream_alpha, alpha), fmi2OK);
   ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
-  const double h = 2e-4;
-  for (int s = 0; s < 3; ++s) ASSERT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
+  for (int s = 0; s < 3; ++s) {
+    ASSERT_EQ(f.setReal(vr::theta, theta(s + 1)), fmi2OK);
+    ASSERT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
+  }
   EXPECT_GT(f.real(vr::residual_drop), 0.0);
   int inner = 0;
   fmi2ValueReference ri = vr::inner_iterations;
   ASSERT_EQ(fmi2GetInteger(f.c, &ri, 1, &inner), fmi2OK);
   EXPECT_GE(inner, 1);
 
-  // The core alone: the solver on the same mesh with the options and free stream the
-  // configuration gives, steady solve, 3 dual-time steps, pressure loads on the wall.
+  // The core alone. G = body axes at zero attitude (O_b at the origin of G), so the grid is
+  // the mesh mapped by A = diag(-1, 1, -1); the air streams at -V (cos a, 0, sin a).
   ae::AeroConfig cfg;
-  cfg.model = "euler";
-  cfg.wall.mesh_file = kRes + "/plate_wing.msh";
-  cfg.wall.axes = "-x +y -z";
-  cfg.wall.c_ref = 0.3;
-  cfg.farfield_markers = {"farfield"};
-  cfg.symmetry_markers = {"symmetry"};
-  cfg.freestream.alpha = 2 * M_PI / 180;
-  cfg.reference.S = 0.3;
-  cfg.reference.c = 0.3;
-  cfg.euler.steady_iterations = 80;
-  ae::EulerModel config_only(cfg, ae::readGmsh(cfg.wall.mesh_file));
-  const ae::AeroInputs in;
-  ae::Solver s(ae::readGmsh(cfg.wall.mesh_file), config_only.solverOptions(), config_only.freeStream(in));
+  cfg.freestream.alpha = alpha;
+  const ae::Air air = cfg.air();
+  ae::Mesh mesh = ae::readGmsh(kRes + "/plate_wing.msh");
+  ae::SolverOptions opt;
+  opt.ref_length = 0.3;
+  ae::FreeStream inf;
+  inf.rho = air.rho;
+  inf.p = air.p;
+  inf.V = {-air.V * std::cos(alpha), 0.0, -air.V * std::sin(alpha)};
+  ae::Solver s(std::move(mesh), opt, inf);
   s.setBoundary("wall", ae::BoundaryKind::SlipWall);
   s.setBoundary("farfield", ae::BoundaryKind::FarField);
   s.setBoundary("symmetry", ae::BoundaryKind::Symmetry);
+  std::vector<double> xb;
+  for (const ae::Vec3& x : s.mesh().x) xb.insert(xb.end(), {-x[0], x[1], -x[2]});
+  s.setNodePositions(xb);
+  s.initializeFreeStream();
   s.solveSteady(80, 6);
   s.startUnsteady(0);
-  for (int k = 0; k < 3; ++k) s.step(h, 30, 3);
-  const ae::Loads L = s.loads({"wall"}, {0, 0, 0}, cfg.air().p);
-  // Geometry (x aft, z up) to body (x fore, z down).
-  const double F[3] = {-L.force[0], L.force[1], -L.force[2]};
-  const double M[3] = {-L.moment[0], L.moment[1], -L.moment[2]};
+  for (int k = 0; k < 3; ++k) {
+    s.setNextRigidTransform(ae::RigidTransform::about({0, 0, 0}, {0, 1, 0}, theta(k + 1)));
+    s.step(h, 30, 3);
+  }
+  const ae::Loads L = s.loads({"wall"}, {0, 0, 0}, air.p);
+  // G -> body: the transpose of C_gb = Ry(theta).
+  const double th = theta(3), c = std::cos(th), sn = std::sin(th);
+  const auto body = [&](const ae::Vec3& v) { return std::array<double, 3>{c * v[0] - sn * v[2], v[1], sn * v[0] + c * v[2]}; };
+  const auto F = body(L.force), M = body(L.moment);
   const double scale = std::abs(F[2]) + std::abs(F[0]);
   EXPECT_GT(scale, 10.0);
   const unsigned fv[3] = {vr::F_aero_x, vr::F_aero_y, vr::F_aero_z}, mv[3] = {vr::M_aero_x, vr::M_aero_y, vr::M_aero_z};
@@ -369,7 +383,7 @@ TEST(AeroFmu, EulerEqualsTheCoreRunDirectly) {
   }
 }
 
-// The CFD grid does not move yet: a moving or bending wall is refused, not silently ignored.
+// The CFD grid does not deform yet: a bending wall is refused, not silently ignored.
 TEST(AeroFmu, EulerRefusesAMovingWall) {
   Fmu f;
   ASSERT_EQ(f.enter(), fmi2OK);
@@ -378,5 +392,5 @@ TEST(AeroFmu, EulerRefusesAMovingWall) {
   ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
   ASSERT_EQ(f.setReal(vr::eta_1, 0.01), fmi2OK);
   EXPECT_EQ(f.step(0.0, 1e-3), fmi2Error);
-  EXPECT_TRUE(f.log.contains("no moving grids")) << f.log.all();
+  EXPECT_TRUE(f.log.contains("does not deform yet")) << f.log.all();
 }

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "flexflight/aero/wall.hpp"
 #include "flexflight/aero/wall_loads.hpp"
 
@@ -115,6 +117,10 @@ class AeroModel {
   AeroModel(const AeroConfig& cfg, std::shared_ptr<const Wall> wall);
   /// Body velocity through the air at O_b (body axes) for these inputs.
   Vec3 airVelocity(const AeroInputs& in) const;
+  /// Velocity of the air in G (the stream of VelocitySource::FreeStream, 0 for Inputs).
+  Eigen::Vector3d windVelocity() const;
+  /// C_gb = Rz(psi) Ry(theta) Rx(phi) of the attitude inputs (v_G = C_gb v_b).
+  static Eigen::Matrix3d attitude(const Vec3& euler);
   /// Wall positions and velocities through the air for these inputs.
   WallState wallState(const AeroInputs& in) const;
   /// F, M, coefficients and Q of nodal forces on the wall in this state.

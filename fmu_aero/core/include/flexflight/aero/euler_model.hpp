@@ -1,9 +1,12 @@
 #pragma once
-// The Euler CFD model behind the aero FMU: the finite-volume Solver on the mesh, its steady flow
-// for the initial state (or a restart file), then one dual-time physical step per FMU step.
-// Loads are the solver's nodal pressure forces on the wall, summarized by wallLoads() exactly as
-// the piston model's. The grid does not move yet: inputs that would move or deform the wall
-// after initialization are refused (ConfigurationError) until the core has moving grids.
+// The Euler CFD model behind the aero FMU: the finite-volume Solver on the mesh in the inertial
+// frame G, the grid placed rigidly at the vehicle's position and attitude (inputs x y z phi theta
+// psi; the core's ALE step takes the grid velocity from the positions, GCL exact), the air at
+// rest or streaming (VelocitySource). The steady flow for the initial state (or a restart file)
+// at initialization, then one dual-time physical step per FMU step. Loads are the solver's
+// nodal pressure forces on the wall, in body axes, summarized by wallLoads() exactly as the
+// piston model's. The wall does not deform yet: eta, eta_dot or delta other than their initial
+// values are refused (ConfigurationError) until the mesh deformation is in the core.
 #include <memory>
 
 #include "flexflight/aero/aero_model.hpp"
@@ -21,10 +24,10 @@ class EulerModel final : public AeroModel {
   void loadState(const std::vector<std::uint8_t>& bytes) override;
 
   const Solver& solver() const { return *solver_; }
-  /// Solver options and free stream this configuration and these inputs give (what a direct
-  /// run of the core uses to reproduce the model).
+  /// Solver options of this configuration (what a direct run of the core uses).
   SolverOptions solverOptions() const;
-  FreeStream freeStream(const AeroInputs& in) const;
+  /// Geometry frame -> G placement of the grid for the position and attitude of `in`.
+  RigidTransform placement(const AeroInputs& in) const;
   /// Nodal pressure forces on the wall, body axes (the nodal force vector of wallLoads()).
   std::vector<Vec3> nodalForces() const;
   /// Writes the flow state to a restart file (read back through EulerOptions::restart_file).
@@ -32,15 +35,16 @@ class EulerModel final : public AeroModel {
 
  private:
   void prepare(const AeroInputs& in);  // solver + wall for these initial inputs, no solve
-  void checkFixedWall(const AeroInputs& in) const;
+  void checkRigidWall(const AeroInputs& in) const;
   void writeOutput(const std::string& tag) const;
   AeroOutputs outputs() const;
 
-  Mesh mesh_;                        // kept for prepare()
-  std::vector<BoundaryKind> kinds_;  // per mesh marker
+  Mesh mesh_;                          // kept for prepare()
+  std::vector<BoundaryKind> kinds_;    // per mesh marker
   std::vector<std::string> wall_markers_;
   std::unique_ptr<Solver> solver_;
-  AeroInputs initial_;
+  AeroInputs initial_, current_;       // inputs at initialization and at the current time
+  RigidTransform T0_;                  // placement of the reference grid (initial inputs)
   int last_inner_ = 0;
   double last_drop_ = 0;
   long steps_ = 0;
