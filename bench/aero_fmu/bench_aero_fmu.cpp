@@ -3,10 +3,11 @@
 //           aero side of a coupled run);
 //   euler:  doStep (one dual-time physical step, a fixed number of inner iterations) against the
 //           core's Solver::step on an identical solver, interleaved; the difference is the FMU's
-//           overhead (the state copy that keeps the step retryable, loads transfer, outputs).
+//           overhead (placing the grid, loads transfer, outputs). Thread CPU time, median of the steps
+//           (threads = 1; with more threads the CPU time is that of the calling thread only).
 // usage: bench_aero_fmu [mesh.msh] [--inner N] [--steps N] [--threads N]
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,12 +21,20 @@
 
 namespace vr = flexflight::fmu::aero::vr;
 namespace ae = flexflight::aero;
-using Clock = std::chrono::steady_clock;
+// CPU time of this thread: the machine is shared, and wall time counts the other processes.
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  }
+};
 
 namespace {
 void quietLogger(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...) {}
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(double a, double b) { return b - a; }
 
 struct Fmu {
   fmi2CallbackFunctions cb{quietLogger, nullptr, nullptr, nullptr, nullptr};
