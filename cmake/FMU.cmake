@@ -11,6 +11,8 @@
 # the libraries copied beside it); every shared library it needs beyond the platform's C/C++
 # runtime is copied into binaries/linux64 at packaging time.
 set(FLEXFLIGHT_FMU_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
+# Sets RUNPATH $ORIGIN on copied libraries that have none (cmake/PackageFMU.cmake).
+find_program(PATCHELF_EXECUTABLE patchelf REQUIRED)
 
 function(flexflight_add_fmu)
   cmake_parse_arguments(F "" "NAME;XML;DOCUMENTATION;OUTPUT_DIR" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
@@ -67,7 +69,7 @@ function(flexflight_add_fmu)
   add_custom_command(
     OUTPUT ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -DSTAGE=${stage} -DXML=${xml} -DSO=$<TARGET_FILE:${F_NAME}_fmu>
-            "-DRESOURCES=${resources}" -DDOC=${doc} -DFMU=${fmu_file} -DNAME=${F_NAME}
+            "-DRESOURCES=${resources}" -DDOC=${doc} -DFMU=${fmu_file} -DNAME=${F_NAME} -DPATCHELF=${PATCHELF_EXECUTABLE}
             -P ${FLEXFLIGHT_FMU_CMAKE_DIR}/PackageFMU.cmake
     DEPENDS ${F_NAME}_fmu ${xml} ${resources} ${doc} ${FLEXFLIGHT_FMU_CMAKE_DIR}/PackageFMU.cmake
     COMMENT "Packaging ${fmu_file}"

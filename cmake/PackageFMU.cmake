@@ -1,5 +1,5 @@
 # Assembles an FMU directory and zips it (run at build time by flexflight_add_fmu).
-# Inputs: STAGE XML SO RESOURCES DOC FMU NAME
+# Inputs: STAGE XML SO RESOURCES DOC FMU NAME PATCHELF
 file(MAKE_DIRECTORY ${STAGE}/resources ${STAGE}/documentation ${STAGE}/binaries/linux64)
 configure_file(${XML} ${STAGE}/modelDescription.xml COPYONLY)
 foreach(r ${RESOURCES})
@@ -13,6 +13,17 @@ else()
        "<p>FlexFlight FMU. See the project's docs/ for the model and its variables.</p></body></html>\n")
 endif()
 
+# Libraries copied by an earlier packaging would be found again through their RUNPATH $ORIGIN
+# and conflict with the system's: start from the FMU's own .so alone.
+file(GLOB stale ${STAGE}/binaries/linux64/*.so*)
+get_filename_component(so_real ${SO} REALPATH)
+foreach(f ${stale})
+  get_filename_component(f_real ${f} REALPATH)
+  if(NOT f_real STREQUAL so_real)
+    file(REMOVE ${f})
+  endif()
+endforeach()
+
 # Copy every shared library the FMU needs, except the platform runtime an FMU may assume
 # (glibc, libstdc++, libgcc_s, libgomp and the loader), beside the .so.
 file(GET_RUNTIME_DEPENDENCIES
@@ -25,10 +36,23 @@ file(GET_RUNTIME_DEPENDENCIES
 if(missing)
   message(FATAL_ERROR "${NAME}.fmu: unresolved shared libraries: ${missing}")
 endif()
+# A copied library that has no RPATH/RUNPATH of its own (Debian's LAPACK, BLAS, gfortran...) gets
+# RUNPATH $ORIGIN, so that its own dependencies resolve beside it too, however it is loaded.
 foreach(d ${deps})
   get_filename_component(real ${d} REALPATH)
   get_filename_component(base ${d} NAME)
-  configure_file(${real} ${STAGE}/binaries/linux64/${base} COPYONLY)
+  set(copy ${STAGE}/binaries/linux64/${base})
+  configure_file(${real} ${copy} COPYONLY)
+  execute_process(COMMAND ${PATCHELF} --print-rpath ${copy} OUTPUT_VARIABLE rp OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${NAME}.fmu: patchelf cannot read ${copy}")
+  endif()
+  if(rp STREQUAL "")
+    execute_process(COMMAND ${PATCHELF} --set-rpath "$ORIGIN" ${copy} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${NAME}.fmu: patchelf --set-rpath failed on ${copy}")
+    endif()
+  endif()
 endforeach()
 
 file(REMOVE ${FMU})

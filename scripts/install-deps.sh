@@ -6,7 +6,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev libsuitesparse-dev libspectra-dev
-  libxml2-dev libxml2-utils libminizip-dev zip unzip
+  libxml2-dev libxml2-utils libminizip-dev zip unzip patchelf
   libgtest-dev libgmock-dev libbenchmark-dev
   gmsh calculix-ccx
   python3 python3-matplotlib python3-numpy python3-lxml
