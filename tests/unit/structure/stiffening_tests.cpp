@@ -89,6 +89,18 @@ ModalModel withoutStiffening(ModalModel m) {
   m.geometric_stiffness.clear();
   return m;
 }
+
+// An oblique cantilever clamped to a hub (5 kg point mass at node 0): a flexible appendage of a
+// free body. Clamped, so that every load case stresses it (a free-free beam balances the rigid
+// acceleration fields by inertia relief and has only the centrifugal cases).
+ModalModel appendage(int n_modes, MassLumping lumping) {
+  const BeamProps p;
+  FeModel fe = makeBeam(p, 20, BeamTheory::EulerBernoulli, Eigen::Vector3d(1, 0.3, -0.2), Eigen::Vector3d(0, 0, 1));
+  fe.mass_lumping = lumping;
+  fe.masses.push_back(PointMass{0, 5.0, Eigen::Vector3d(0.05, 0.06, 0.07).asDiagonal()});
+  fe.clamp(0);
+  return makeModalModel(fe, modalAnalysis(fe, {n_modes}));
+}
 }  // namespace
 
 TEST(GeometricStiffness, CantileverUnderAxialLoadMatchesTensionAndEulerBuckling) {
@@ -269,11 +281,9 @@ TEST(ModalFile, GeometricStiffnessRoundTripAndVersions) {
 }
 
 TEST(RigidFlexible, StiffenedElasticRowsAndLoadsReproduceTheMonolithicAccelerations) {
-  // As ElasticRowsAndLoadsReproduceTheMonolithicAccelerations, with a soft free-free beam
-  // (stiffness_scale 1e-4) spinning fast, so that the stiffening terms matter.
-  const BeamProps p;
-  FeModel fe = makeBeam(p, 20, BeamTheory::EulerBernoulli, Eigen::Vector3d(1, 0.3, -0.2), Eigen::Vector3d(0, 0, 1));
-  const ModalModel m = makeModalModel(fe, modalAnalysis(fe, {5}));
+  // As ElasticRowsAndLoadsReproduceTheMonolithicAccelerations, with a soft appendage
+  // (stiffness_scale 1e-4) on a free body spinning fast, so that the stiffening terms matter.
+  const ModalModel m = appendage(5, MassLumping::Consistent);
   const int n = 5;
   const Eigen::Vector3d o = Eigen::Vector3d(0.4, 0.15, -0.1);
   const ModalIntegrals I(m, n, o, 1e-4), I0(withoutStiffening(m), n, o, 1e-4);
@@ -308,6 +318,9 @@ TEST(RigidFlexible, StiffenedElasticRowsAndLoadsReproduceTheMonolithicAccelerati
   const Eigen::VectorXd ed_fmu = d.acceleration(mo, Qext);
   EXPECT_LT((ed_fmu - ed).cwiseAbs().maxCoeff(), 1e-9 * ed.cwiseAbs().maxCoeff());
   EXPECT_GT((ed - ed0).cwiseAbs().maxCoeff(), 1e-3 * ed.cwiseAbs().maxCoeff());  // stiffening matters here
+  // All three groups of load cases (a, w_dot about O_b, w w^T) are there.
+  for (int g = 0; g < 3; ++g)
+    EXPECT_GT(std::max({maxAbs(I.KG[3 * g]), maxAbs(I.KG[3 * g + 1]), maxAbs(I.KG[3 * g + 2])}), 1e-3 * maxAbs(I.KG[7])) << "group " << g;
   const ElasticLoads L = d.elasticLoads(mo, ed);
   const Eigen::Vector3d& V = mo.V;
   const Eigen::Vector3d& w = mo.w;
@@ -328,22 +341,20 @@ TEST(RigidFlexible, StiffenedElasticRowsAndLoadsReproduceTheMonolithicAccelerati
 }
 
 TEST(RigidFlexible, StiffenedFreeFloatingEnergyAndMomentumConserved) {
-  // A soft free-free beam (stiffness_scale 1e-3) tumbling at rates near its first frequency:
-  // with the stiffening terms T + U and the inertial momenta are still invariants.
-  const BeamProps p;
-  FeModel fe = makeBeam(p, 20, BeamTheory::EulerBernoulli, Eigen::Vector3d(1, 0.3, -0.2), Eigen::Vector3d(0, 0, 1));
-  fe.mass_lumping = MassLumping::Lumped;
-  const ModalModel m = makeModalModel(fe, modalAnalysis(fe, {4}));
+  // A free body with a soft appendage (stiffness_scale 1e-2, first frequency 5.2 rad/s)
+  // tumbling at rates near it: with the stiffening terms T + U and the inertial momenta are
+  // still invariants.
+  const ModalModel m = appendage(4, MassLumping::Lumped);
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   double mass = 0;
   for (int i = 0; i < m.nNodes(); ++i) {
     c += m.masses[i].m * m.nodes[i];
     mass += m.masses[i].m;
   }
-  const ModalIntegrals I(m, 4, c / mass, 1e-3);
+  const ModalIntegrals I(m, 4, c / mass, 1e-2);
   RigidFlexibleSolver s(I, RigidConstraint::Free, Eigen::Vector3d::Zero());
   s.state.V = Eigen::Vector3d(1, 0, 0);
-  s.state.w = Eigen::Vector3d(0.5, 8.0, -1.0);
+  s.state.w = Eigen::Vector3d(0.5, 4.0, -1.0);
   s.state.eta_dot = Eigen::VectorXd::Constant(4, 0.5);
   auto momenta = [&](Eigen::Vector3d& P, Eigen::Vector3d& H) {
     Eigen::VectorXd q(10);
