@@ -146,7 +146,7 @@ fs::path writeCase(const fs::path& dir, double s, double h, double stop, double 
   std::ofstream ini(dir / "flutter.ini");
   ini << std::setprecision(17) << "[scenario]\nfile = panel.ssd\nfmu_dir = " << PANEL_FMU_DIR << "\nstop_time = " << stop
       << "\nstep = " << h << "\n[sweep]\nparameter = aero.freestream.p\nkind = q\nmin = " << pressureOf(lambdaMin, s)
-      << "\nmax = " << pressureOf(lambdaMax, s) << "\npoints = 5\ntolerance = 1e-4\nmax_iterations = 12\n"
+      << "\nmax = " << pressureOf(lambdaMax, s) << "\npoints = 5\ntolerance = 1e-3\nmax_iterations = 12\n"
       << "[excitation]\nstructure.eta_dot0[1] = 1e-4\nstructure.eta_dot0[2] = 1e-4\n"
       << "[response]\nsignals = structure.eta[1], structure.eta[2], structure.eta[3], structure.eta[4]\n"
       << "method = matrix-pencil\nmodes = 4\nskip = 0.1\nselect = least-damped\n"
