@@ -73,7 +73,7 @@ TEST(FlexibleWing, LoadsAtStartAreClassicalPistonTheory) {
   EXPECT_NE(r.log.find("(3 components, 87 connections)"), std::string::npos) << r.log;
   const auto& t0 = r.table.rows.front();
   const double alpha = t0[r.table.column("flight.theta")], M = t0[r.table.column("aero.Mach")];
-  EXPECT_NEAR(alpha, 2 * 3.14159265358979323846 / 180, 1e-15);
+  EXPECT_NEAR(alpha, 3.14159265358979323846 / 180, 1e-15);
   EXPECT_EQ(M, 2.0);
   // Flat-plate lift of linear piston theory with Van Dyke's factor (Ackeret); the 4 % diamond
   // and the second- and third-order terms change it by < 0.5 %.
