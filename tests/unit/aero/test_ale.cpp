@@ -76,7 +76,8 @@ TEST(AeroAle, FreeStreamPreservedUnderDeformationRotationTranslationVariableBdf2
     std::printf(
         "order %d: free-stream deviation after 20 variable BDF2 steps %.3e (dual volumes changed up to %.1f %%)\n",
         order, worst, 100 * vol_change);
-    EXPECT_LT(worst, 1e-12);
+    EXPECT_LT(worst, 1e-12);  // the bound
+    EXPECT_LT(worst, 5e-14);  // what round-off gives (docs/theory.md)
     EXPECT_GT(vol_change, 1e-3);  // the grid really deforms
   }
 }
@@ -94,7 +95,7 @@ TEST(AeroAle, FreeStreamPreservedUnderRigidTransformsOfTheReferenceGrid) {
     worst = std::max(worst, freeStreamDeviation(s));
   }
   std::printf("rigid transforms: free-stream deviation after 20 variable BDF2 steps %.3e\n", worst);
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst, 5e-14);
   // The rotated metrics are those recomputed at the rotated positions.
   SolverOptions opt;
   Solver ref(readGmsh(meshPath("box_fine.msh")), opt, inf);
@@ -151,8 +152,8 @@ TEST(AeroAle, RigidRotationAboutInvariantWallsLeavesTheFlowAtRest) {
     }
   }
   std::printf("rotating grid, air at rest: max |V|/c %.3e, max |p/p_inf - 1| %.3e\n", vmax, dp);
-  EXPECT_LT(vmax, 1e-12);
-  EXPECT_LT(dp, 1e-12);
+  EXPECT_LT(vmax, 3e-14);
+  EXPECT_LT(dp, 3e-14);
 }
 
 TEST(AeroAle, TranslatingWedgeInStillAirHasTheForcesOfTheFixedWedgeInAStream) {
@@ -199,7 +200,7 @@ TEST(AeroAle, TranslatingWedgeInStillAirHasTheForcesOfTheFixedWedgeInAStream) {
     worst = std::max(worst, std::fabs(la.moment[2] - lb.moment[2]) / scale);
   }
   std::printf("Galilean: fixed vs translating wedge, largest force/moment difference %.3e of |F|\n", worst);
-  EXPECT_LT(worst, 1e-7);
+  EXPECT_LT(worst, 2e-10);
 }
 
 namespace {
