@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -93,7 +94,9 @@ double maxAbs(const Eigen::VectorXd& v) {
 // The model is what the reference assumes: lumped masses, so the file's M_e is the node sum.
 void expectNodalModalMass(const ModalModel& model, const NodalBody& body) {
   const Eigen::MatrixXd M = body.modalMass();
-  EXPECT_LT((M - Eigen::MatrixXd(model.generalized_mass.head(kModes).asDiagonal())).norm(), 1e-10 * M.norm());
+  const double e = (M - Eigen::MatrixXd(model.generalized_mass.head(kModes).asDiagonal())).norm() / M.norm();
+  std::printf("node-sum generalized mass vs the file's M_e: %.1e relative\n", e);
+  EXPECT_LT(e, 2e-15);  // measured 3e-16
 }
 
 // Modes of each kind among the first kModes, for the model's description.
@@ -161,7 +164,7 @@ TEST(Coupling3D, FreeSpinningFlexibleBodyMatchesTheNodalReference) {
       "|V - ref| %.3e m/s, reference energy drift %.2e of %.4f J\n",
       maxEta, dEta, dEta / maxEta, dW, dV, dE / E0, E0);
   EXPECT_GT(maxEta, 1e-4);
-  EXPECT_LT(dE, 1e-7 * E0);  // the reference itself conserves energy (RK4 at omega_6 h = 0.14)
+  EXPECT_LT(dE, 1e-9 * E0);  // the reference itself conserves energy (RK4 at omega_6 h = 0.14)
   // Code and reference agree to round-off (docs/validation.md: <= 1e-11 relative).
   EXPECT_LT(dEta, kAgree * maxEta);
   EXPECT_LT(dW, kAgree * w0.norm());
@@ -206,7 +209,7 @@ TEST(Coupling3D, PinnedFlexibleArmOnAHubUnderGravityMatchesTheNodalReference) {
       "attitude %.3e rad, reference energy drift %.2e J\n",
       maxEta, dEta, dEta / maxEta, dW, dQ, dE);
   EXPECT_GT(maxEta, 1e-3);
-  EXPECT_LT(dE, 1e-9 * scale);
+  EXPECT_LT(dE, 3e-10 * scale);
   EXPECT_LT(dEta, kAgree * maxEta);
   EXPECT_LT(dW, kAgree * w0.norm());
   EXPECT_LT(dQ, kAgree);
@@ -298,6 +301,8 @@ TEST(Coupling3D, AccelerationsOfAllPathsEqualTheNodalReferenceAtThreeDimensional
                          Eigen::Vector3d(0, 0, 9.81)},
                         {"pinned", arm, Eigen::Vector3d::Zero(), RigidConstraint::Pinned, Eigen::Vector3d(0, 0, 9.81)}};
   std::srand(11);
+  // Measured: 7e-14, 5e-16, 2.4e-13 (relative).
+  double worst[3] = {0, 0, 0};  // monolithic, FMU elastic rows, FMU rigid rows (relative)
   for (const Case& c : cases) {
     const ModalIntegrals I(c.model, kModes, c.origin);
     const NodalBody body(c.model, kModes, c.origin);
@@ -317,9 +322,11 @@ TEST(Coupling3D, AccelerationsOfAllPathsEqualTheNodalReferenceAtThreeDimensional
       Eigen::VectorXd edd;
       code.accelerations(s, Vd, wd, edd);
       const double sV = std::max(1.0, x.head<3>().norm()), sw = x.segment<3>(3).norm(), se = maxAbs(x.tail(kModes));
-      EXPECT_LT((Vd - x.head<3>()).norm(), 1e-11 * sV) << c.name << " trial " << trial;
-      EXPECT_LT((wd - x.segment<3>(3)).norm(), 1e-11 * sw) << c.name << " trial " << trial;
-      EXPECT_LT(maxAbs(edd - x.tail(kModes)), 1e-11 * se) << c.name << " trial " << trial;
+      EXPECT_LT((Vd - x.head<3>()).norm(), 1e-12 * sV) << c.name << " trial " << trial;
+      EXPECT_LT((wd - x.segment<3>(3)).norm(), 1e-12 * sw) << c.name << " trial " << trial;
+      EXPECT_LT(maxAbs(edd - x.tail(kModes)), 1e-12 * se) << c.name << " trial " << trial;
+      worst[0] = std::max({worst[0], (Vd - x.head<3>()).norm() / sV, (wd - x.segment<3>(3)).norm() / sw,
+                           maxAbs(edd - x.tail(kModes)) / se});
       // FMU split with the reference's rigid accelerations.
       RigidMotion mo;
       mo.V = s.V;
@@ -330,8 +337,9 @@ TEST(Coupling3D, AccelerationsOfAllPathsEqualTheNodalReferenceAtThreeDimensional
       ElasticDynamics d(I, ElasticIntegrator::RK4, 1);
       d.eta = s.eta;
       d.eta_dot = s.eta_dot;
-      EXPECT_LT(maxAbs(d.acceleration(mo, Eigen::VectorXd::Zero(kModes)) - x.tail(kModes)), 1e-11 * se)
-          << c.name << " trial " << trial;
+      const double eFmu = maxAbs(d.acceleration(mo, Eigen::VectorXd::Zero(kModes)) - x.tail(kModes)) / se;
+      EXPECT_LT(eFmu, 5e-15) << c.name << " trial " << trial;
+      worst[1] = std::max(worst[1], eFmu);
       // Rigid rows of the flight FMU: undeformed inertia + gravity + F_el, M_el (+ the joint's
       // reaction force when pinned, from the reference's translation rows).
       const ElasticLoads L = d.elasticLoads(mo, x.tail(kModes));
@@ -347,8 +355,14 @@ TEST(Coupling3D, AccelerationsOfAllPathsEqualTheNodalReferenceAtThreeDimensional
         s0 += body.m[i] * body.rho[i];
       }
       const Eigen::Vector3d F = mass * mo.g + L.F + reaction, M = s0.cross(mo.g) + L.M;
-      EXPECT_LT((rigid.head<3>() - F).norm(), 1e-10 * rigid.head<3>().norm()) << c.name << " trial " << trial;
-      EXPECT_LT((rigid.tail<3>() - M).norm(), 1e-10 * rigid.tail<3>().norm()) << c.name << " trial " << trial;
+      EXPECT_LT((rigid.head<3>() - F).norm(), 2e-12 * rigid.head<3>().norm()) << c.name << " trial " << trial;
+      EXPECT_LT((rigid.tail<3>() - M).norm(), 2e-12 * rigid.tail<3>().norm()) << c.name << " trial " << trial;
+      worst[2] = std::max({worst[2], (rigid.head<3>() - F).norm() / rigid.head<3>().norm(),
+                           (rigid.tail<3>() - M).norm() / rigid.tail<3>().norm()});
     }
   }
+  std::printf(
+      "accelerations against the reference (relative): monolithic %.1e, FMU elastic rows %.1e, FMU rigid "
+      "rows with F_el, M_el %.1e\n",
+      worst[0], worst[1], worst[2]);
 }
