@@ -3,11 +3,13 @@
 #include "flexflight/aero/wall.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include "flexflight/aero/spline_transfer.hpp"
 #include "flexflight/errors.hpp"
 #include "flexflight/modal/modal_model.hpp"
 
@@ -122,14 +124,17 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(geometryFrame(spec.o
   transferModes(spec);
 }
 
-// Rigid-link transfer: wall node i follows the nearest structural node s,
-// u_i = u_s + theta_s x (x_i - x_s). Rigid motions of the structure are reproduced exactly, and
-// the loads go back by the transpose (Q = Phi_wall^T f), so force and work are conserved.
+// Mode shapes at the wall nodes, Phi_wall = H Phi_s, by one of two transfers; loads go back by
+// the transpose (Q = Phi_wall^T f), so force and virtual work are conserved either way.
+// - tps: thin-plate/radial spline of the core (SplineTransfer, rigid motions exact); a beam model
+//   (structural nodes on a line, with rotations) gets satellite points at +-c_ref/2 normal to it,
+//   moving rigidly with their node, so that torsion and bending reach the whole wing.
+// - rigid_link: wall node i follows the nearest structural node s, u_i = u_s + theta_s x (x_i - x_s).
 void Wall::transferModes(const WallSpec& spec) {
   phi_.resize(3 * nNodes(), 0);
   if (spec.modal_file.empty() || spec.n_modes == 0) return;
-  if (spec.transfer != "rigid_link")
-    throw ConfigurationError("parameter 'transfer' = '" + spec.transfer + "' is unknown; use rigid_link");
+  if (spec.transfer != "rigid_link" && spec.transfer != "tps")
+    throw ConfigurationError("parameter 'transfer' = '" + spec.transfer + "' is unknown; use tps or rigid_link");
   modal::ModalModel file;
   try {
     file = modal::readModalModel(spec.modal_file);
@@ -137,13 +142,17 @@ void Wall::transferModes(const WallSpec& spec) {
     throw ConfigurationError(std::string("modal_file: ") + e.what());
   }
   if (spec.n_modes < 0 || spec.n_modes > file.nModes())
-    throw ConfigurationError("parameter 'n_modes' = " + std::to_string(spec.n_modes) + " but '" + spec.modal_file + "' has " +
-                             std::to_string(file.nModes()) + " modes");
+    throw ConfigurationError("parameter 'n_modes' = " + std::to_string(spec.n_modes) + " but '" + spec.modal_file +
+                             "' has " + std::to_string(file.nModes()) + " modes");
   if (file.nNodes() == 0) throw ConfigurationError("modal_file '" + spec.modal_file + "' has no nodes");
   // Nodes and shapes in body axes, by the same mapping as the mesh (and as the structure FMU's).
   const modal::ModalModel mm = modal::toBodyFrame(file, frame_);
   const std::vector<Eigen::Vector3d>& xs = mm.nodes;
   phi_.setZero(3 * nNodes(), spec.n_modes);
+  if (spec.transfer == "tps") {
+    transferSpline(spec, mm);
+    return;
+  }
   double worst = 0;
   int worst_node = -1;
   for (int i = 0; i < nNodes(); ++i) {
@@ -170,6 +179,36 @@ void Wall::transferModes(const WallSpec& spec) {
                              " (geometry frame) is " + fmt(std::sqrt(worst)) +
                              " m from the nearest structural node, more than " + fmt(bound) +
                              " m (a quarter of the wall's size); check geometry.origin/axes and the units");
+}
+
+void Wall::transferSpline(const WallSpec& spec, const modal::ModalModel& mm) {
+  std::vector<Vec3> sn, wn = x0_;
+  for (const Eigen::Vector3d& x : mm.nodes) sn.push_back(av(x));
+  // A line of nodes (a beam model) makes the spline degenerate: use the beam form.
+  Eigen::MatrixXd X(mm.nNodes(), 3);
+  for (int s = 0; s < mm.nNodes(); ++s) X.row(s) = mm.nodes[s].transpose();
+  X.rowwise() -= X.colwise().mean();
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues();
+  const bool line = mm.nNodes() < 3 || sv(1) < 1e-6 * sv(0);
+  if (line && !mm.has_rotations)
+    throw ConfigurationError("modal_file '" + spec.modal_file +
+                             "': the structural nodes lie on a line (a beam model) but the file has no "
+                             "rotations, which the spline transfer of a beam needs; write the modes with rotations or "
+                             "use transfer = rigid_link");
+  try {
+    const SplineTransfer T = line ? SplineTransfer::beam(sn, 0.5 * spec.c_ref, wn) : SplineTransfer(sn, wn);
+    const int dofs = T.dofsPerNode();
+    for (int k = 0; k < spec.n_modes; ++k) {
+      std::vector<double> field(dofs * mm.nNodes());
+      for (int s = 0; s < mm.nNodes(); ++s)
+        for (int c = 0; c < dofs; ++c) field[dofs * s + c] = mm.phi(6 * s + c, k);
+      const std::vector<Vec3> W = T.toWall(field);
+      for (int i = 0; i < nNodes(); ++i)
+        for (int c = 0; c < 3; ++c) phi_(3 * i + c, k) = W[i][c];
+    }
+  } catch (const ConfigurationError& e) {
+    throw ConfigurationError("modal_file '" + spec.modal_file + "' (transfer tps): " + e.what());
+  }
 }
 
 WallState Wall::state(const Vec3& V_air, const Vec3& omega, const std::vector<double>& eta,

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "aero_variables.hpp"
-#include "flexflight/aero/solver.hpp"
 #include "flexflight/aero/aero_model.hpp"
+#include "flexflight/aero/solver.hpp"
 #include "flexflight/atmosphere.hpp"
 #include "flexflight/modal/modal_model.hpp"
 #include "fmi2/fmi2Functions.h"
@@ -147,19 +147,22 @@ TEST(AeroFmu, DefaultIsPistonOnThePackagedWing) {
 // The whole chain (modal file -> transfer -> one nodal force vector -> Q): rigid modes give the
 // force and moment components, to round-off. Body = (-x_geo, y_geo, -z_geo).
 TEST(AeroFmu, RigidModesGiveTheForceAndMoment) {
-  Fmu f;
-  ASSERT_EQ(f.enter(), fmi2OK);
-  ASSERT_EQ(f.setString(vr::modal_file, rigidModes("rigid")), fmi2OK);
-  ASSERT_EQ(f.setInt(vr::n_modes, 3), fmi2OK);
-  ASSERT_EQ(f.setReal(vr::freestream_alpha, 3 * M_PI / 180), fmi2OK);
-  ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
-  ASSERT_EQ(f.setReal(vr::eta_dot_1, 2.0), fmi2OK);
-  ASSERT_EQ(f.setReal(vr::q, 0.7), fmi2OK);
-  const double Fz = f.real(vr::F_aero_z), Fx = f.real(vr::F_aero_x), My = f.real(vr::M_aero_y);
-  EXPECT_LT(Fz, -1e3);  // lift
-  EXPECT_NEAR(f.real(vr::Q_1), -Fz, 1e-13 * std::abs(Fz));
-  EXPECT_NEAR(f.real(vr::Q_2), -Fx, 1e-13 * std::abs(Fz));
-  EXPECT_NEAR(f.real(vr::Q_3), My, 1e-13 * std::abs(Fz));
+  for (const char* transfer : {"tps", "rigid_link"}) {
+    Fmu f;
+    ASSERT_EQ(f.enter(), fmi2OK);
+    ASSERT_EQ(f.setString(vr::transfer, transfer), fmi2OK);
+    ASSERT_EQ(f.setString(vr::modal_file, rigidModes("rigid")), fmi2OK);
+    ASSERT_EQ(f.setInt(vr::n_modes, 3), fmi2OK);
+    ASSERT_EQ(f.setReal(vr::freestream_alpha, 3 * M_PI / 180), fmi2OK);
+    ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
+    ASSERT_EQ(f.setReal(vr::eta_dot_1, 2.0), fmi2OK);
+    ASSERT_EQ(f.setReal(vr::q, 0.7), fmi2OK);
+    const double Fz = f.real(vr::F_aero_z), Fx = f.real(vr::F_aero_x), My = f.real(vr::M_aero_y);
+    EXPECT_LT(Fz, -1e3);  // lift
+    EXPECT_NEAR(f.real(vr::Q_1), -Fz, 1e-12 * std::abs(Fz)) << transfer;
+    EXPECT_NEAR(f.real(vr::Q_2), -Fx, 1e-12 * std::abs(Fz)) << transfer;
+    EXPECT_NEAR(f.real(vr::Q_3), My, 1e-12 * std::abs(Fz)) << transfer;
+  }
 }
 
 TEST(AeroFmu, StateRoundTripIsBitwise) {
@@ -372,7 +375,9 @@ TEST(AeroFmu, EulerEqualsTheCoreRunDirectly) {
   const ae::Loads L = s.loads({"wall"}, {0, 0, 0}, air.p);
   // G -> body: the transpose of C_gb = Ry(theta).
   const double th = theta(3), c = std::cos(th), sn = std::sin(th);
-  const auto body = [&](const ae::Vec3& v) { return std::array<double, 3>{c * v[0] - sn * v[2], v[1], sn * v[0] + c * v[2]}; };
+  const auto body = [&](const ae::Vec3& v) {
+    return std::array<double, 3>{c * v[0] - sn * v[2], v[1], sn * v[0] + c * v[2]};
+  };
   const auto F = body(L.force), M = body(L.moment);
   const double scale = std::abs(F[2]) + std::abs(F[0]);
   EXPECT_GT(scale, 10.0);

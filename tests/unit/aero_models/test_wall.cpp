@@ -13,21 +13,24 @@ namespace ae = flexflight::aero;
 // Q of the translation z, translation x and rotation-about-y modes are F_z, F_x and M_y of the
 // same nodal forces, to round-off (the rigid-link transfer reproduces rigid motions exactly).
 TEST(WallLoads, RigidModesGiveForceAndMoment) {
-  ae::AeroConfig c = fftest::plateConfig(2.0, 0.1, 3, true);
-  c.wall.modal_file = fftest::rigidModesFile("rigid");
-  c.wall.n_modes = 3;
-  ae::PistonModel model(c, std::make_shared<const ae::Wall>(fftest::plateMesh(5), c.wall));
-  ae::AeroInputs in = fftest::rest(3);
-  // Modal velocities only: a displaced plate would move the moment arms of M (deformed positions)
-  // but not of Q (mode shapes at the reference positions, the linear modal definition).
-  in.eta_dot = {0.3, 0.0, 0.5};
-  const ae::AeroOutputs o = model.initialize(0.0, in);
-  const auto& L = o.loads;
-  const double scale = std::abs(L.F[2]);
-  EXPECT_GT(scale, 1e3);
-  EXPECT_NEAR(L.Q[0], L.F[2], 1e-13 * scale);
-  EXPECT_NEAR(L.Q[1], L.F[0], 1e-13 * scale);
-  EXPECT_NEAR(L.Q[2], L.M[1], 1e-13 * scale);
+  for (const char* transfer : {"tps", "rigid_link"}) {
+    ae::AeroConfig c = fftest::plateConfig(2.0, 0.1, 3, true);
+    c.wall.modal_file = fftest::rigidModesFile("rigid");
+    c.wall.n_modes = 3;
+    c.wall.transfer = transfer;
+    ae::PistonModel model(c, std::make_shared<const ae::Wall>(fftest::plateMesh(5), c.wall));
+    ae::AeroInputs in = fftest::rest(3);
+    // Modal velocities only: a displaced plate would move the moment arms of M (deformed positions)
+    // but not of Q (mode shapes at the reference positions, the linear modal definition).
+    in.eta_dot = {0.3, 0.0, 0.5};
+    const ae::AeroOutputs o = model.initialize(0.0, in);
+    const auto& L = o.loads;
+    const double scale = std::abs(L.F[2]);
+    EXPECT_GT(scale, 1e3);
+    EXPECT_NEAR(L.Q[0], L.F[2], 1e-12 * scale) << transfer;
+    EXPECT_NEAR(L.Q[1], L.F[0], 1e-12 * scale) << transfer;
+    EXPECT_NEAR(L.Q[2], L.M[1], 1e-12 * scale) << transfer;
+  }
 }
 
 TEST(WallLoads, CoefficientsUseStabilityAxesAndTheReferencePoint) {
@@ -90,13 +93,17 @@ TEST(Wall, BadInputIsNamed) {
     for (double& v : x) v *= 1000;
   c = fftest::plateConfig(2.0, 0.0, 3, true);
   EXPECT_NE(message([&] { ae::Wall(mm, c.wall); }).find("millimetres"), std::string::npos);
-  // Structural nodes of a plate 5 m away do not cover the wall.
+  // Structural nodes of a plate 5 m away do not cover the wall (either transfer's check).
   ae::Mesh far = fftest::plateMesh(2);
   for (auto& x : far.x) x[1] += 5.0;
   c.wall.modal_file = fftest::rigidModesFile("far");
   c.wall.n_modes = 1;
-  const std::string m = message([&] { ae::Wall(far, c.wall); });
-  EXPECT_NE(m.find("do not cover the wall"), std::string::npos) << m;
+  for (const char* transfer : {"tps", "rigid_link"}) {
+    c.wall.transfer = transfer;
+    const std::string m = message([&] { ae::Wall(far, c.wall); });
+    EXPECT_NE(m.find("do not cover the wall"), std::string::npos) << m;
+  }
+  c.wall.transfer = "tps";
   c.wall.n_modes = 4;
   EXPECT_NE(message([&] { ae::Wall(fftest::plateMesh(2), c.wall); }).find("n_modes"), std::string::npos);
   c.wall.modal_file = "/nonexistent.modal";

@@ -10,6 +10,7 @@
 
 #include "flexflight/aero/mesh.hpp"
 #include "flexflight/modal/geometry_frame.hpp"
+#include "flexflight/modal/modal_model.hpp"
 
 namespace flexflight::aero {
 
@@ -24,7 +25,7 @@ struct WallSpec {
   std::vector<std::string> markers{"wall"};
   std::string modal_file;  ///< resolved path; "" rigid wall (no modes)
   int n_modes = 0;
-  std::string transfer = "rigid_link";
+  std::string transfer = "tps";  ///< tps | rigid_link
   Vec3 origin{0, 0, 0};
   std::string axes = "+x +y +z";
   std::vector<ControlSpec> controls;  ///< one per delta input (unused ones: empty marker)
@@ -79,6 +80,7 @@ class Wall {
     Eigen::Vector3d hinge, axis;  ///< body axes, axis unit
   };
   void transferModes(const WallSpec& spec);
+  void transferSpline(const WallSpec& spec, const modal::ModalModel& body_model);
 
   modal::GeometryFrame frame_;
   std::vector<int> mesh_node_, wall_of_mesh_;
