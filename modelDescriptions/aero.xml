@@ -50,8 +50,8 @@
     <ScalarVariable name="n_modes" valueReference="7" causality="parameter" variability="fixed" description="number of live modes (0..16, at most the file's; 0: rigid wall); Q[k] beyond are 0">
       <Integer min="0" max="16" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="transfer" valueReference="8" causality="parameter" variability="fixed" description="displacement/load transfer from the structural nodes to the wall: tps (thin-plate/radial spline; a beam model gets satellite points at +-c_ref/2) or rigid_link (each wall node follows the nearest structural node's translation and rotation)">
-      <String start="tps"/>
+    <ScalarVariable name="transfer" valueReference="8" causality="parameter" variability="fixed" description="displacement/load transfer from the structural nodes to the wall: rigid_link (each wall node follows the nearest structural node's translation and rotation) or tps (thin-plate/radial spline; a beam model gets satellite points at +-c_ref/2)">
+      <String start="rigid_link"/>
     </ScalarVariable>
     <ScalarVariable name="geometry.origin.x" valueReference="9" causality="parameter" variability="fixed" description="O_b in the geometry frame of the mesh and modal file, x">
       <Real unit="m" start="0"/>

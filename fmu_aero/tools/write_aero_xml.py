@@ -52,9 +52,9 @@ par("modal_file", "plate_wing.modal", None, "modal model file (docs/structure.md
     "empty: rigid body, Q = 0", typ="String")
 par("n_modes", "4", None, "number of live modes (0..16, at most the file's; 0: rigid wall); Q[k] beyond are 0",
     typ="Integer", extra='min="0" max="16"')
-par("transfer", "tps", None, "displacement/load transfer from the structural nodes to the wall: tps (thin-plate/"
-    "radial spline; a beam model gets satellite points at +-c_ref/2) or rigid_link (each wall node follows the "
-    "nearest structural node's translation and rotation)", typ="String")
+par("transfer", "rigid_link", None, "displacement/load transfer from the structural nodes to the wall: rigid_link "
+    "(each wall node follows the nearest structural node's translation and rotation) or tps (thin-plate/radial "
+    "spline; a beam model gets satellite points at +-c_ref/2)", typ="String")
 for c in "xyz":
     par(f"geometry.origin.{c}", "0", "m", f"O_b in the geometry frame of the mesh and modal file, {c}")
 par("geometry.axes", "-x +y -z", None, "body x y z as signed geometry axes: '-x +y -z' (default) for a geometry "

@@ -25,7 +25,7 @@ struct WallSpec {
   std::vector<std::string> markers{"wall"};
   std::string modal_file;  ///< resolved path; "" rigid wall (no modes)
   int n_modes = 0;
-  std::string transfer = "tps";  ///< tps | rigid_link
+  std::string transfer = "rigid_link";  ///< tps | rigid_link
   Vec3 origin{0, 0, 0};
   std::string axes = "+x +y +z";
   std::vector<ControlSpec> controls;  ///< one per delta input (unused ones: empty marker)
