@@ -13,6 +13,8 @@ add_compile_options(-Wall -Wextra)
 
 option(FLEXFLIGHT_BUILD_TESTS "Build the test suite" ON)
 option(FLEXFLIGHT_BUILD_BENCH "Build the benchmarks" ON)
+# Only the readers and their fuzz targets (tests/fuzz), for a sanitizer or libFuzzer build.
+option(FLEXFLIGHT_FUZZ_TARGETS "Build the fuzz targets of the input readers (tests/fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
@@ -34,6 +36,8 @@ add_subdirectory(fmu_aero)
 add_subdirectory(master)
 if(FLEXFLIGHT_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(FLEXFLIGHT_FUZZ_TARGETS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(FLEXFLIGHT_BUILD_BENCH AND benchmark_FOUND)
   add_subdirectory(bench)

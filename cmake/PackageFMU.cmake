@@ -36,6 +36,21 @@ file(GET_RUNTIME_DEPENDENCIES
 if(missing)
   message(FATAL_ERROR "${NAME}.fmu: unresolved shared libraries: ${missing}")
 endif()
+# A sanitized build (-fsanitize=...) links its runtimes (libasan, libubsan, 5-22 MB each); they
+# work only when the host process loads them first, so they are never copied into an FMU: such
+# an FMU runs in a sanitized master (the sanitizer tests) and is no product.
+set(sanitizer_runtimes "")
+foreach(d ${deps})
+  get_filename_component(base ${d} NAME)
+  if(base MATCHES "^lib(asan|ubsan|tsan|lsan|hwasan)\\.so|^libclang_rt\\.")
+    list(APPEND sanitizer_runtimes ${base})
+    list(REMOVE_ITEM deps ${d})
+  endif()
+endforeach()
+if(sanitizer_runtimes)
+  message(WARNING "${NAME}.fmu: built with sanitizers (${sanitizer_runtimes} not copied into the FMU); "
+                  "it loads only in a sanitized host process. Package FMUs from a build without -fsanitize.")
+endif()
 # A copied library that has no RPATH/RUNPATH of its own (Debian's LAPACK, BLAS, gfortran...) gets
 # RUNPATH $ORIGIN, so that its own dependencies resolve beside it too, however it is loaded.
 foreach(d ${deps})

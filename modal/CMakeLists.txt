@@ -4,4 +4,4 @@ add_library(flexflight_modal STATIC
   src/modal_model.cpp
   src/geometry_frame.cpp)
 target_include_directories(flexflight_modal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(flexflight_modal PUBLIC Eigen3::Eigen)
+target_link_libraries(flexflight_modal PUBLIC Eigen3::Eigen flexflight_common)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages FlexFlight builds, tests and runs with.
 # Idempotent: packages already present are skipped; apt waits for a held lock.
+# --fuzz also installs clang and its libFuzzer/sanitizer runtimes (scripts/fuzz.sh only: the
+# build, the tests and CI's sanitizer replay of the fuzz corpora use GCC).
 set -euo pipefail
 
 PKGS=(
@@ -11,6 +13,9 @@ PKGS=(
   gmsh calculix-ccx
   python3 python3-matplotlib python3-numpy python3-lxml
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  PKGS+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${PKGS[@]}"; do

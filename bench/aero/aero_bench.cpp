@@ -41,7 +41,7 @@ double cpuSeconds() {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s <mesh.msh> [iterations] [threads...]\n", argv[0]);
     return 2;
@@ -178,4 +178,15 @@ int main(int argc, char** argv) {
                 100 * def.second / (def.second + stp.second), 100 * rig.second / (rig.second + stp.second));
   }
   return 0;
+}
+
+// A rejected mesh (MeshError naming the file and byte) or a solver error ends the driver with
+// its message and exit 1, as flexflight does, not with an uncaught exception (SIGABRT).
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", "aero_bench", e.what());
+    return 1;
+  }
 }

@@ -152,7 +152,7 @@ void bump(FluxScheme flux, const char* name) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s <mesh directory>\n", argv[0]);
     return 2;
@@ -171,4 +171,15 @@ int main(int argc, char** argv) {
   bump(FluxScheme::Roe, "bump roe o2 unlimited");
   bump(FluxScheme::AusmPlusUp, "bump ausm o2 unlimited");
   return 0;
+}
+
+// A rejected mesh (MeshError naming the file and byte) or a solver error ends the driver with
+// its message and exit 1, as flexflight does, not with an uncaught exception (SIGABRT).
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", "aero_fingerprint", e.what());
+    return 1;
+  }
 }

@@ -59,7 +59,7 @@ const char* arg(int& k, int argc, char** argv) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C] [--cfl-max C]"
@@ -179,4 +179,15 @@ int main(int argc, char** argv) {
   std::printf("memory: process peak RSS %.0f B per cell (baseline before mesh read %ld KiB)\n",
               1024.0 * statusKiB("VmHWM:") / cells, rss0);
   return 0;
+}
+
+// A rejected mesh (MeshError naming the file and byte) or a solver error ends the driver with
+// its message and exit 1, as flexflight does, not with an uncaught exception (SIGABRT).
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", "aero_diamond_wing", e.what());
+    return 1;
+  }
 }

@@ -1,5 +1,6 @@
 // fmi2GetFMUstate and friends: snapshots of an instance (framework state, every bound variable,
 // the model's own state) and their serialized form.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -74,6 +75,29 @@ void applySnapshot(Instance* inst, const Snapshot& s) {
   inst->state = s.state;
   inst->time = s.time;
   inst->dirty = s.dirty;
+}
+
+// Bytes of bound values as snapshotVariables writes them for this model, else Error (checked
+// when a state is deserialized, so that fmi2SetFMUstate never applies half of one).
+void checkVariables(const std::vector<std::uint8_t>& bytes) {
+  const ff::ModelInfo& info = ff::modelInfo();
+  ff::StateReader r(bytes.data(), bytes.size());
+  for (std::size_t i = 0; i < info.nVariables; ++i) {
+    switch (info.variables[i].type) {
+      case ff::Type::Real: r.get<double>(); break;
+      case ff::Type::Integer: r.get<int>(); break;
+      case ff::Type::Boolean: r.get<bool>(); break;
+      case ff::Type::String: r.getString(); break;
+    }
+  }
+  if (!r.atEnd()) throw ff::Error("FMU state: variable values do not match this model's variables");
+}
+
+bool isState(unsigned s) {
+  for (State k : {State::instantiated, State::initializationMode, State::stepComplete, State::stepInProgress,
+                  State::stepFailed, State::stepCanceled, State::terminated, State::error})
+    if (s == static_cast<unsigned>(k)) return true;
+  return false;
 }
 
 // Serialized layout: magic, GUID, then the snapshot fields.
@@ -198,14 +222,22 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte bytes[], size
         auto s = std::make_unique<Snapshot>();
         unsigned st = 0;
         r.get(st);
+        if (!isState(st)) throw ff::Error("FMU state: unknown instance state " + std::to_string(st));
         s->state = static_cast<State>(st);
         r.get(s->time);
+        if (!std::isfinite(s->time)) throw ff::Error("FMU state: time is not finite");
         r.get(s->dirty);
         r.get(s->terminateRequested);
         r.get(s->variables);
+        checkVariables(s->variables);
         r.get(s->inputDerivatives);
+        if (s->inputDerivatives.size() != inst->model->inputDerivatives().size())
+          throw ff::Error("FMU state: " + std::to_string(s->inputDerivatives.size()) +
+                          " input derivatives, this model has " +
+                          std::to_string(inst->model->inputDerivatives().size()));
         r.get(s->inputDerivativeTime);
         r.get(s->model);
+        if (!r.atEnd()) throw ff::Error("FMU state: trailing bytes after the state");
         if (*state) delete static_cast<Snapshot*>(*state);
         *state = s.release();
         return fmi2OK;

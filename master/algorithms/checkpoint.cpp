@@ -84,7 +84,7 @@ Checkpoint readCheckpoint(const fs::path& file) {
   for (char ch : kMagic)
     if (r.get<char>() != ch) throw Error(file.string() + ": not a FlexFlight checkpoint (wrong magic number)");
   Checkpoint c;
-  const auto nrun = r.get<std::uint64_t>();
+  const auto nrun = r.getCount(2 * sizeof(std::uint64_t));
   for (std::uint64_t k = 0; k < nrun; ++k) {
     std::string key = r.getString();
     c.run[key] = r.getString();
@@ -96,7 +96,7 @@ Checkpoint readCheckpoint(const fs::path& file) {
   c.csvRows = r.get<std::uint64_t>();
   c.wallSeconds = r.get<double>();
   c.engine = r.getVector<std::uint8_t>();
-  const auto ns = r.get<std::uint64_t>();
+  const auto ns = r.getCount(2 * sizeof(std::uint64_t));
   for (std::uint64_t k = 0; k < ns; ++k) {
     std::string name = r.getString();
     c.slaves.emplace_back(std::move(name), r.getVector<std::uint8_t>());

@@ -558,17 +558,17 @@ void CouplingEngine::loadState(const std::vector<std::uint8_t>& bytes) {
   if (r.get<std::uint64_t>() != links_.size())
     throw Error("checkpoint: the scenario's connections changed since the checkpoint was written");
   for (auto& l : links_) {
-    l.history.resize(r.get<std::uint64_t>());
+    l.history.resize(r.getCount(sizeof(Ticks) + sizeof(double)));
     for (auto& s : l.history) {
       s.t = r.get<Ticks>();
       s.u = r.get<double>();
     }
   }
   pastWindows_.clear();
-  const auto nw = r.get<std::uint64_t>();
+  const auto nw = r.getCount(sizeof(std::uint64_t));
   for (std::uint64_t k = 0; k < nw; ++k) {
     std::vector<std::vector<double>> v, wc;
-    const auto nc = r.get<std::uint64_t>();
+    const auto nc = r.getCount(2 * sizeof(std::uint64_t));
     for (std::uint64_t c = 0; c < nc; ++c) {
       v.push_back(r.getVector<double>());
       wc.push_back(r.getVector<double>());

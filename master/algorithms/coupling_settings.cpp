@@ -1,5 +1,6 @@
 // The coupling settings of the ff:Master annotation: parsing (with errors naming the attribute
 // and value) and the summary of the settings in effect.
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -7,6 +8,7 @@
 
 #include "flexflight/master/coupling.hpp"
 #include "flexflight/master/error.hpp"
+#include "flexflight/parse_number.hpp"
 #include "numbers.hpp"
 
 namespace flexflight::master {
@@ -49,11 +51,11 @@ CouplingSettings parseCouplingSettings(const std::string& algorithm, const std::
     return d;
   };
   auto integer = [&](const std::string& n, const std::string& v, long lo) {
-    char* end = nullptr;
-    const long d = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0') fail(n, v, "not an integer");
-    if (d < lo) fail(n, v, "must be >= " + std::to_string(lo));
-    return d;
+    const auto d = parseInteger(v, LLONG_MIN, LLONG_MAX);
+    if (!d) fail(n, v, "not an integer");
+    if (*d < lo || *d > INT32_MAX)
+      fail(n, v, "must be >= " + std::to_string(lo) + " and <= " + std::to_string(INT32_MAX));
+    return *d;
   };
   auto boolean = [&](const std::string& n, const std::string& v) {
     if (v == "true" || v == "1") return true;

@@ -5,6 +5,7 @@
 
 #include "flexflight/master/algorithm.hpp"
 #include "flexflight/master/error.hpp"
+#include "flexflight/parse_number.hpp"
 
 namespace flexflight::master {
 namespace {
@@ -108,7 +109,13 @@ void System::initialize(const std::vector<StartValue>& starts, Ticks tStart, std
     try {
       switch (s.type) {
         case VarType::Real: sl.setReal({s.vr}, {std::strtod(s.value.c_str(), nullptr)}); break;
-        case VarType::Integer: sl.setInteger({s.vr}, {static_cast<int>(std::strtol(s.value.c_str(), nullptr, 10))}); break;
+        case VarType::Integer: {
+          // The readers refuse such values; a value that is no fmi2Integer must not be narrowed.
+          const auto v = parseInteger(s.value);
+          if (!v) throw Error("not an integer in the range of fmi2Integer (32-bit)");
+          sl.setInteger({s.vr}, {static_cast<int>(*v)});
+          break;
+        }
         case VarType::Boolean: sl.setBoolean({s.vr}, {s.value == "true"}); break;
         case VarType::String: sl.setString({s.vr}, {s.value}); break;
       }

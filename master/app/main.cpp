@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -203,6 +204,9 @@ int fmuCommand(const std::string& cmd, const std::vector<std::string>& args, con
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file size limit (RLIMIT_FSIZE) fails a write with EFBIG, reported like a full disk, instead
+  // of killing the command with SIGXFSZ: unpacking FMUs, results, checkpoints, modal files.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return usageError("no command given", kUsage);
   const std::string cmd = args[0];

@@ -391,9 +391,6 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     std::error_code ec;
     fs::create_directories(opt.outDir, ec);
     if (ec) throw Error(opt.outDir.string() + ": cannot create the output directory: " + ec.message());
-    // A file size limit (RLIMIT_FSIZE) then fails the write with EFBIG, reported like a full
-    // disk, instead of killing the run with SIGXFSZ.
-    std::signal(SIGXFSZ, SIG_IGN);
     const fs::path csvPath = opt.outDir / (std::string("results") + extension(opt.format));
     std::unique_ptr<ResultWriter> csvp =
         checkpoint ? std::make_unique<ResultWriter>(csvPath, columns, opt.format, checkpoint->csvBytes, checkpoint->csvRows)

@@ -85,11 +85,20 @@ void extract(unzFile z, const std::string& fmuPath, const std::string& dir) {
       throw Error(fmuPath + ": cannot write " + target.string());
     }
     int got = 0;
-    while ((got = unzReadCurrentFile(z, buf.data(), static_cast<unsigned>(buf.size()))) > 0) out.write(buf.data(), got);
+    errno = 0;
+    while ((got = unzReadCurrentFile(z, buf.data(), static_cast<unsigned>(buf.size()))) > 0 &&
+           out.write(buf.data(), got)) {
+    }
+    out.close();
+    // errno of the failed write (EFBIG past a file size limit, ENOSPC on a full disk).
+    const int write_errno = out ? 0 : errno;
     // unzCloseCurrentFile checks the CRC of an entry read to its end.
     const int closed = unzCloseCurrentFile(z);
-    if (got < 0 || closed != UNZ_OK) throw Error(fmuPath + ": entry \"" + name + "\" is corrupt (decompression or CRC check failed)");
-    if (!out) throw Error(fmuPath + ": cannot write " + target.string() + " (disk full?)");
+    if (!out)
+      throw Error(fmuPath + ": cannot write " + target.string() + " while unpacking (" +
+                  (write_errno ? std::strerror(write_errno) : "disk full?") + ")");
+    if (got < 0 || closed != UNZ_OK)
+      throw Error(fmuPath + ": entry \"" + name + "\" is corrupt (decompression or CRC check failed)");
   }
 }
 

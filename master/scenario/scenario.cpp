@@ -1,4 +1,6 @@
 // Reader of SSP 1.0 .ssd/.ssv files (the subset the master runs; see docs/scenarios.md).
+#include "flexflight/master/scenario.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -7,7 +9,7 @@
 #include <sstream>
 
 #include "flexflight/master/error.hpp"
-#include "flexflight/master/scenario.hpp"
+#include "flexflight/parse_number.hpp"
 #include "xml/xml.hpp"
 
 namespace fs = std::filesystem;
@@ -83,11 +85,10 @@ std::vector<ParameterValue> readParameterSet(xmlNode* set, const fs::path& file,
         if (*t == VarType::Real) {
           parseReal(pv.value, at, "parameter '" + pv.variable + "'");
         } else if (*t == VarType::Integer) {
-          char* end = nullptr;
-          errno = 0;
-          std::strtol(pv.value.c_str(), &end, 10);
-          if (pv.value.empty() || *end != '\0' || errno == ERANGE)
-            fail(at, "parameter '" + pv.variable + "' = \"" + pv.value + "\" is not an integer");
+          if (!parseInteger(pv.value))
+            fail(at, "parameter '" + pv.variable + "' = \"" + pv.value +
+                         "\" is not an integer in the range of fmi2Integer (" + std::to_string(kFmiIntegerMin) +
+                         " to " + std::to_string(kFmiIntegerMax) + ")");
         } else if (*t == VarType::Boolean) {
           if (pv.value == "true" || pv.value == "1") pv.value = "true";
           else if (pv.value == "false" || pv.value == "0") pv.value = "false";

@@ -12,6 +12,7 @@
 #include "flexflight/master/fmu_archive.hpp"
 #include "flexflight/master/model_description.hpp"
 #include "flexflight/master/sweep.hpp"
+#include "flexflight/parse_number.hpp"
 
 namespace fs = std::filesystem;
 
@@ -76,9 +77,7 @@ bool valueParses(const std::string& v, VarType t) {
       const double x = std::strtod(v.c_str(), &end);
       return !v.empty() && *end == '\0' && errno == 0 && std::isfinite(x);
     }
-    case VarType::Integer:
-      std::strtol(v.c_str(), &end, 10);
-      return !v.empty() && *end == '\0' && errno == 0;
+    case VarType::Integer: return parseInteger(v).has_value();
     case VarType::Boolean: return v == "true" || v == "false" || v == "1" || v == "0";
     case VarType::String: return true;
   }

@@ -1,6 +1,7 @@
 #include "flexflight/modal/modal_model.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -34,10 +35,15 @@ void ModalModel::validate() const {
     throw std::invalid_argument("modal model: " + std::to_string(masses.size()) + " lumped masses for " + std::to_string(N) + " nodes");
   for (int k = 0; k < n; ++k) {
     const std::string id = "mode " + std::to_string(k + 1) + ": ";
-    if (!(generalized_mass(k) > 0)) throw std::invalid_argument(id + "generalized mass must be > 0");
-    if (!(generalized_stiffness(k) >= 0)) throw std::invalid_argument(id + "generalized stiffness must be >= 0");
-    if (!(damping_ratio(k) >= 0)) throw std::invalid_argument(id + "damping ratio must be >= 0");
-    if (!std::isfinite(frequency_hz(k)) || !phi.col(k).allFinite()) throw std::invalid_argument(id + "non-finite data");
+    // The comparisons are false for NaN; isfinite rules out inf.
+    if (!(generalized_mass(k) > 0) || !std::isfinite(generalized_mass(k)))
+      throw std::invalid_argument(id + "generalized mass must be finite and > 0");
+    if (!(generalized_stiffness(k) >= 0) || !std::isfinite(generalized_stiffness(k)))
+      throw std::invalid_argument(id + "generalized stiffness must be finite and >= 0");
+    if (!(damping_ratio(k) >= 0 && damping_ratio(k) <= kMaxDampingRatio))
+      throw std::invalid_argument(id + "damping ratio must be in [0, 1] (1 is critical damping)");
+    if (!(frequency_hz(k) >= 0) || !std::isfinite(frequency_hz(k)) || !phi.col(k).allFinite())
+      throw std::invalid_argument(id + "frequency must be finite and >= 0, mode shape finite");
   }
   if (!geometric_stiffness.empty() && static_cast<int>(geometric_stiffness.size()) != kLoadCases)
     throw std::invalid_argument("modal model: " + std::to_string(geometric_stiffness.size()) + " geometric stiffness matrices, expected " + std::to_string(kLoadCases));
@@ -52,8 +58,10 @@ void ModalModel::validate() const {
 
 void writeModalModel(const ModalModel& m, const std::string& path) {
   m.validate();
-  std::ofstream out(path);
-  if (!out) throw FileError(path + ": cannot open for writing");
+  // Written beside the target and renamed into place: a failed write leaves no partial file.
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp);
+  if (!out) throw FileError(path + ": cannot open for writing (" + tmp + ")");
   out << std::setprecision(17);
   out << "flexflight-modal " << (m.hasGeometricStiffness() ? 2 : 1) << "\n";
   out << "# FlexFlight modal model (docs/structure.md). SI units, body frame.\n";
@@ -91,7 +99,15 @@ void writeModalModel(const ModalModel& m, const std::string& path) {
     }
   }
   out << "end\n";
-  if (!out) throw FileError(path + ": write failed");
+  out.close();
+  if (!out) {
+    std::remove(tmp.c_str());
+    throw FileError(path + ": write failed (disk full or file size limit?); nothing written");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw FileError(path + ": cannot rename " + tmp + " into place");
+  }
 }
 
 ModalModel readModalModel(const std::string& path) {
@@ -108,8 +124,12 @@ ModalModel readModalModel(const std::string& path) {
     t = in.next();
   }
   in.expectKeyword(t, "nodes", 2);
+  // Every count is bounded by the file's size before anything is allocated for it: a node line
+  // is at least 8 bytes, a mode at least 2 bytes per node line and its header.
   const long N = in.toInt(t[1], "node count");
   if (N < 1) in.fail("node count must be >= 1");
+  if (static_cast<std::uintmax_t>(N) > in.size() / 8)
+    in.fail("node count " + t[1] + " is more than a " + std::to_string(in.size()) + "-byte file holds");
   for (long i = 0; i < N; ++i) {
     t = in.next();
     in.expectCount(t, 4, "node line: id x y z");
@@ -137,6 +157,9 @@ ModalModel readModalModel(const std::string& path) {
   if (t[2] != "rotations") in.fail("expected 'modes <n> rotations <0|1>'");
   const long n = in.toInt(t[1], "mode count");
   if (n < 1) in.fail("mode count must be >= 1");
+  if (static_cast<std::uintmax_t>(n) > in.size() / (2 * (static_cast<std::uintmax_t>(N) + 1)))
+    in.fail("mode count " + t[1] + " is more than a " + std::to_string(in.size()) + "-byte file holds for " +
+            std::to_string(N) + " nodes");
   m.has_rotations = in.toInt(t[3], "rotations flag") != 0;
   const int nc = m.has_rotations ? 6 : 3;
   m.phi = Eigen::MatrixXd::Zero(6 * N, n);
@@ -156,7 +179,9 @@ ModalModel readModalModel(const std::string& path) {
     m.damping_ratio(k) = in.toDouble(t[9], "damping ratio");
     if (!(m.generalized_mass(k) > 0)) in.fail("generalized mass " + t[5] + " must be > 0");
     if (!(m.generalized_stiffness(k) >= 0)) in.fail("generalized stiffness " + t[7] + " must be >= 0");
-    if (!(m.damping_ratio(k) >= 0)) in.fail("damping ratio " + t[9] + " must be >= 0");
+    if (!(m.damping_ratio(k) >= 0 && m.damping_ratio(k) <= kMaxDampingRatio))
+      in.fail("damping ratio " + t[9] + " must be in [0, 1] (1 is critical damping)");
+    if (!(m.frequency_hz(k) >= 0)) in.fail("frequency " + t[3] + " must be >= 0");
     for (long i = 0; i < N; ++i) {
       t = in.next();
       in.expectCount(t, 1 + nc, m.has_rotations ? "shape line: id ux uy uz rx ry rz" : "shape line: id ux uy uz");

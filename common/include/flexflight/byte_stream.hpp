@@ -43,16 +43,24 @@ class ByteWriter {
   std::vector<std::uint8_t> bytes_;
 };
 
-// Reads what ByteWriter wrote; a read past the end throws Error(what + " is truncated or corrupt").
+// Reads what ByteWriter wrote; a read past the end, a count larger than the bytes left or a
+// bool byte other than 0 or 1 throws Error(what + " is truncated or corrupt (byte N)").
 template <class Error>
 class ByteReader {
  public:
-  ByteReader(const std::uint8_t* data, std::size_t size, std::string what) : p_(data), end_(data + size), what_(std::move(what)) {}
+  ByteReader(const std::uint8_t* data, std::size_t size, std::string what)
+      : begin_(data), p_(data), end_(data + size), what_(std::move(what)) {}
   template <class T>
   void get(T& v) {
     static_assert(std::is_trivially_copyable_v<T>, "get() takes trivially copyable values");
     need(sizeof(T));
-    std::memcpy(&v, p_, sizeof(T));
+    if constexpr (std::is_same_v<T, bool>) {
+      // A byte other than 0 or 1 is no bool (loading it as one is undefined behaviour).
+      if (*p_ > 1) fail();
+      v = *p_ != 0;
+    } else {
+      std::memcpy(&v, p_, sizeof(T));
+    }
     p_ += sizeof(T);
   }
   template <class T>
@@ -64,11 +72,13 @@ class ByteReader {
   template <class T>
   void get(std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>, "get() takes vectors of trivially copyable values");
+    static_assert(!std::is_same_v<T, bool>, "vector<bool> is not a contiguous array");
     std::uint64_t n = 0;
     get(n);
     if (n > remaining() / (sizeof(T) ? sizeof(T) : 1)) fail();
     v.resize(n);
-    std::memcpy(v.data(), p_, n * sizeof(T));
+    // memcpy must not be given the null data() of an empty vector, even for 0 bytes.
+    if (n) std::memcpy(v.data(), p_, n * sizeof(T));
     p_ += n * sizeof(T);
   }
   template <class T>
@@ -91,8 +101,15 @@ class ByteReader {
   }
   void getBytes(void* data, std::size_t n) {
     need(n);
-    std::memcpy(data, p_, n);
+    if (n) std::memcpy(data, p_, n);
     p_ += n;
+  }
+  // A count of items that follow, each at least bytesEach long, bounded by the bytes left
+  // before anything is allocated for them.
+  std::uint64_t getCount(std::size_t bytesEach) {
+    const auto n = get<std::uint64_t>();
+    if (n > remaining() / (bytesEach ? bytesEach : 1)) fail();
+    return n;
   }
   std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
   bool atEnd() const { return p_ == end_; }
@@ -101,7 +118,10 @@ class ByteReader {
   void need(std::uint64_t n) const {
     if (remaining() < n) fail();
   }
-  [[noreturn]] void fail() const { throw Error(what_ + " is truncated or corrupt"); }
+  [[noreturn]] void fail() const {
+    throw Error(what_ + " is truncated or corrupt (byte " + std::to_string(p_ - begin_) + ")");
+  }
+  const std::uint8_t* begin_;
   const std::uint8_t* p_;
   const std::uint8_t* end_;
   std::string what_;

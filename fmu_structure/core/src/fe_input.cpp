@@ -1,5 +1,6 @@
 #include "flexflight/structure/fe_input.hpp"
 
+#include <climits>
 #include <iomanip>
 #include <map>
 #include <ostream>
@@ -10,6 +11,10 @@ namespace flexflight::structure {
 
 using modal::TextReader;
 namespace {
+
+// A 'line' makes at most this many beams: far beyond the models a dense or shift-invert modal
+// analysis solves here, small enough that a typo cannot ask for gigabytes.
+constexpr long kMaxElementsPerLine = 1000000;
 
 unsigned parseDofs(const TextReader& in, const std::string& s) {
   if (s == "clamped" || s == "all") return kAllDofs;
@@ -80,8 +85,13 @@ FeInput readFeInput(const std::string& path) {
       Material mat;
       mat.E = need(in, kv, "E", "material " + t[1]);
       mat.rho = need(in, kv, "rho", "material " + t[1]);
-      if (kv.count("G")) mat.G = kv.at("G");
-      else mat.G = mat.E / (2.0 * (1.0 + need(in, kv, "nu", "material " + t[1] + " (G or nu)")));
+      if (kv.count("G")) {
+        mat.G = kv.at("G");
+      } else {
+        const double nu = need(in, kv, "nu", "material " + t[1] + " (G or nu)");
+        if (!(nu > -1.0 && nu <= 0.5)) in.fail("material " + t[1] + ": Poisson's ratio nu must be in (-1, 0.5]");
+        mat.G = mat.E / (2.0 * (1.0 + nu));
+      }
       if (!(mat.E > 0 && mat.G > 0 && mat.rho >= 0)) in.fail("material " + t[1] + ": E, G must be > 0 and rho >= 0");
       materials[t[1]] = m.addMaterial(mat);
     } else if (k == "section") {
@@ -118,8 +128,11 @@ FeInput readFeInput(const std::string& path) {
       }
       if (line) {
         const long first = in.toInt(t[1], "first node id");
-        const long nel = in.toInt(t[2], "number of elements");
-        if (nel < 1) in.fail("number of elements must be >= 1");
+        const long nel = in.toInt(t[2], "number of elements", 1, kMaxElementsPerLine);
+        // Node ids first .. first + nel must be longs (first + e overflowed near 2^63).
+        if (first > LONG_MAX - nel)
+          in.fail("node ids " + t[1] + " + " + t[2] + " elements exceed the largest node id " +
+                  std::to_string(LONG_MAX));
         const Eigen::Vector3d x1(in.toDouble(t[3], "x1"), in.toDouble(t[4], "y1"), in.toDouble(t[5], "z1"));
         const Eigen::Vector3d x2(in.toDouble(t[6], "x2"), in.toDouble(t[7], "y2"), in.toDouble(t[8], "z2"));
         if ((x2 - x1).norm() == 0) in.fail("line has zero length");
@@ -151,8 +164,11 @@ FeInput readFeInput(const std::string& path) {
       p.node = nodeOf(t[1]);
       p.m = in.toDouble(t[2], "mass");
       if (p.m < 0) in.fail("negative point mass " + t[2]);
-      if (t.size() == 6)
-        p.J = Eigen::Vector3d(in.toDouble(t[3], "Jxx"), in.toDouble(t[4], "Jyy"), in.toDouble(t[5], "Jzz")).asDiagonal();
+      if (t.size() == 6) {
+        const Eigen::Vector3d J(in.toDouble(t[3], "Jxx"), in.toDouble(t[4], "Jyy"), in.toDouble(t[5], "Jzz"));
+        if ((J.array() < 0).any()) in.fail("negative point mass inertia (Jxx Jyy Jzz must be >= 0)");
+        p.J = J.asDiagonal();
+      }
       m.masses.push_back(p);
     } else if (k == "spring") {
       in.expectCount(t, 8, "spring <node> <kx> <ky> <kz> <krx> <kry> <krz>");
@@ -171,12 +187,12 @@ FeInput readFeInput(const std::string& path) {
       m.fixEverywhere(parseDofs(in, t[1]));
     } else if (k == "modes") {
       in.expectCount(t, 2, "modes <n>");
-      fi.modal.n_modes = static_cast<int>(in.toInt(t[1], "number of modes"));
-      if (fi.modal.n_modes < 1) in.fail("number of modes must be >= 1");
+      fi.modal.n_modes = static_cast<int>(in.toInt(t[1], "number of modes", 1, INT_MAX));
     } else if (k == "damping") {
       in.expectCount(t, 2, "damping <zeta>");
       fi.damping_ratio = in.toDouble(t[1], "damping ratio");
-      if (fi.damping_ratio < 0) in.fail("damping ratio must be >= 0");
+      if (!(fi.damping_ratio >= 0 && fi.damping_ratio <= modal::kMaxDampingRatio))
+        in.fail("damping ratio must be in [0, 1] (1 is critical damping)");
     } else if (k == "stiffness_scale") {
       in.expectCount(t, 2, "stiffness_scale <factor>");
       fi.modal.stiffness_scale = in.toDouble(t[1], "stiffness scale");
@@ -218,14 +234,22 @@ int modesCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     };
     try {
       if (a == "-o" || a == "--output") output = value();
-      else if (a == "--modes") n_modes = std::stoi(value());
-      else if (a == "--stiffness-scale") scale = std::stod(value());
-      else if (a == "-h" || a == "--help") {
+      else if (a == "--modes") {
+        const auto n = parseInteger(value(), 1, INT_MAX);
+        if (!n) throw std::invalid_argument("--modes " + args[i] + ": expected a positive integer");
+        n_modes = static_cast<int>(*n);
+      } else if (a == "--stiffness-scale") {
+        const auto v = parseFiniteReal(value());
+        if (!v || !(*v > 0))
+          throw std::invalid_argument("--stiffness-scale " + args[i] + ": expected a finite number > 0");
+        scale = *v;
+      } else if (a == "-h" || a == "--help") {
         out << "usage: flexflight modes MODEL -o FILE [--modes N] [--stiffness-scale S]\n"
                "Reads a FlexFlight FE model (docs/structure.md), computes its lowest elastic modes and writes the\n"
                "modal model file read by the structure and aero FMUs.\n";
         return 0;
-      } else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
+      } else if (!a.empty() && a[0] == '-')
+        throw std::invalid_argument("unknown option " + a);
       else if (model.empty()) model = a;
       else throw std::invalid_argument("unexpected argument " + a);
     } catch (const std::exception& e) {

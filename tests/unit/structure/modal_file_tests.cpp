@@ -100,7 +100,8 @@ TEST(ModalFile, BadFilesNameFileAndLine) {
   // Line 5 is the first node line (after header, comment, title, 'nodes').
   expectFileError(variant("badnum.modal", "\n1 0 0 0\n", "\n1 0 zero 0\n"), 5, "bad number 'zero'");
   expectFileError(variant("shortnode.modal", "\n1 0 0 0\n", "\n1 0 0\n"), 5, "node line");
-  expectFileError(variant("negdamp.modal", "damping 0.02", "damping -0.02"), 30, "damping ratio -0.02 must be >= 0");
+  expectFileError(variant("negdamp.modal", "damping 0.02", "damping -0.02"), 30,
+                  "damping ratio -0.02 must be in [0, 1]");
   expectFileError(variant("noend.modal", "end\n", ""), 54, "expected 'end'");
   try {
     readModalModel(tmp("does_not_exist.modal"));

@@ -21,6 +21,10 @@ struct NodalMass {
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
 };
 
+// Modal damping ratios zeta_k are read and checked in [0, kMaxDampingRatio]: critical damping
+// bounds the lightly damped structures the modal models describe.
+inline constexpr double kMaxDampingRatio = 1.0;
+
 struct ModalModel {
   std::string title;
   std::vector<long> node_ids;             // user ids, in file order

@@ -2,14 +2,16 @@
 // and '#' comments, reports errors as "<file>:<line>: ...".
 #pragma once
 
-#include <cerrno>
-#include <cstdlib>
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "flexflight/modal/modal_model.hpp"
+#include "flexflight/parse_number.hpp"
 
 namespace flexflight::modal {
 
@@ -17,6 +19,9 @@ class TextReader {
  public:
   explicit TextReader(const std::string& path) : path_(path), in_(path) {
     if (!in_) throw FileError(path + ": cannot open (does the file exist?)");
+    in_.seekg(0, std::ios::end);
+    size_ = static_cast<std::uintmax_t>(std::max<std::streamoff>(0, in_.tellg()));
+    in_.seekg(0);
   }
   // Next non-empty, non-comment line as tokens; empty vector at end of file.
   std::vector<std::string> next() {
@@ -58,20 +63,27 @@ class TextReader {
     if (t.empty()) fail(std::string("unexpected end of file, expected ") + what);
     if (t.size() != n) fail(std::string(what) + ": " + std::to_string(t.size()) + " values, expected " + std::to_string(n));
   }
+  // The whole token is the number: an embedded NUL byte or trailing junk is an error (strtod
+  // alone stops at it: "1\0.8" read as 1), and so are inf, nan and overflow.
   double toDouble(const std::string& s, const char* what) const {
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end == s.c_str() || *end != '\0' || errno == ERANGE) fail(std::string("bad number '") + s + "' for " + what);
-    return v;
+    const auto v = parseFiniteReal(s);
+    if (!v) fail("bad number '" + printable(s) + "' for " + what + " (a finite real)");
+    return *v;
   }
   long toInt(const std::string& s, const char* what) const {
-    errno = 0;
-    char* end = nullptr;
-    const long v = std::strtol(s.c_str(), &end, 10);
-    if (end == s.c_str() || *end != '\0' || errno == ERANGE) fail(std::string("bad integer '") + s + "' for " + what);
+    const auto v = parseInteger(s, LONG_MIN, LONG_MAX);
+    if (!v) fail("bad integer '" + printable(s) + "' for " + what);
+    return static_cast<long>(*v);
+  }
+  // An integer in [lo, hi].
+  long toInt(const std::string& s, const char* what, long lo, long hi) const {
+    const long v = toInt(s, what);
+    if (v < lo || v > hi)
+      fail(std::string(what) + " " + s + " is out of range (" + std::to_string(lo) + " to " + std::to_string(hi) + ")");
     return v;
   }
+  // Size of the file in bytes: bounds the counts a header declares before anything is allocated.
+  std::uintmax_t size() const { return size_; }
   int line() const { return line_; }
   const std::string& path() const { return path_; }
 
@@ -79,6 +91,7 @@ class TextReader {
   std::string path_;
   std::ifstream in_;
   int line_ = 0;
+  std::uintmax_t size_ = 0;
   std::string current_;
 };
 

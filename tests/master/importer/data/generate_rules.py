@@ -23,7 +23,7 @@ def sv(name, vr, typ="Real", attrs="", tattrs="", mark=False):
 
 
 def doc(body_vars, outputs=(), initial=(), derivatives=(), pre="", guid="{00000000-0000-0000-0000-000000000001}",
-        mid="t", cosim=True, structure_extra=None):
+        mid="t", cosim=True, structure_extra=None, naming=None):
     s = pre + "  <ModelVariables>\n" + "".join(body_vars) + "  </ModelVariables>\n  <ModelStructure>\n"
     def lst(tag, items):
         if not items:
@@ -34,7 +34,7 @@ def doc(body_vars, outputs=(), initial=(), derivatives=(), pre="", guid="{000000
         return out + f"    </{tag}>\n"
     s += lst("Outputs", outputs) + lst("Derivatives", derivatives) + lst("InitialUnknowns", initial)
     s += "  </ModelStructure>\n"
-    return s, guid, mid, cosim
+    return s, guid, mid, cosim, naming
 
 
 OUT = ' causality="output"'
@@ -142,12 +142,24 @@ CASES["default_experiment_stop_before_start"] = ("DefaultExperiment", "is not af
 CASES["model_identifier_invalid"] = ("CoSimulation", "is not a valid C identifier", "valid",
     doc([sv("x", 1)], mid="1bad-id"))
 CASES["guid_empty"] = ("fmiModelDescription", "guid is empty", "valid", doc([sv("x", 1)], guid=""))
+# Structured names (FMI 2.0 section 2.2.9): a blank outside quotes, an empty path element, a
+# name that starts with a digit.
+CASES["structured_name_blank"] = ("x y", "not a structured name", "valid",
+    doc([sv("x y", 1, mark=True)], naming="structured"))
+CASES["structured_name_empty_part"] = ("a..b", "not a structured name", "valid",
+    doc([sv("a..b", 1, mark=True)], naming="structured"))
+CASES["structured_name_digits"] = ("4294967296", "not a structured name", "valid",
+    doc([sv("4294967296", 1, mark=True)], naming="structured"))
+CASES["structured_name_index_range"] = ("x[4294967296]", "array index", "valid",
+    doc([sv("x[4294967296]", 1, mark=True)], naming="structured"))
 CASES["no_cosimulation"] = ("fmiModelDescription", "no <CoSimulation> element", "valid", doc([sv("x", 1)], cosim=False))
 
 
 def render(name, subject, text, schema, parts):
-    body, guid, mid, cosim = parts
+    body, guid, mid, cosim, naming = parts
     head = HEAD.format(expect="{expect}", guid=guid, mid=mid)
+    if naming:
+        head = head.replace(f'guid="{guid}"', f'guid="{guid}" variableNamingConvention="{naming}"')
     if not cosim:
         head = head.replace(f'  <CoSimulation modelIdentifier="{mid}"/>\n',
                             f'  <ModelExchange modelIdentifier="{mid}"/>\n')
