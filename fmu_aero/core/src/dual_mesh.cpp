@@ -380,4 +380,33 @@ void computeSweptVolumes(const Mesh& mesh, const DualMesh& d, const std::vector<
                              });
 }
 
+std::vector<double> integrateOverDualCells(const Mesh& mesh, const DualMesh& d, int n_comp,
+                                           const std::function<void(const Vec3& x, double* f)>& f) {
+  const std::vector<double>& x = d.xyz;
+  std::vector<double> out(static_cast<std::size_t>(n_comp) * d.n_nodes, 0.0), val(n_comp);
+  // 4-point rule on a tetrahedron (degree 2): barycentric (a, b, b, b) and permutations.
+  constexpr double qa = 0.5854101966249685, qb = 0.1381966011250105;
+  // Tetrahedron (apex, m, c_face, c_cell) of signed volume sign (t - apex).s / 3, as the dual
+  // volumes of computeMetrics, added to node i.
+  auto add = [&](int i, const Vec3& apex, const Vec3& m, const Vec3& cf, const Vec3& ce, const Vec3& s, double sign) {
+    const Vec3 tc{(m[0] + cf[0] + ce[0]) / 3, (m[1] + cf[1] + ce[1]) / 3, (m[2] + cf[2] + ce[2]) / 3};
+    const double vol = sign * ((tc[0] - apex[0]) * s[0] + (tc[1] - apex[1]) * s[1] + (tc[2] - apex[2]) * s[2]) / 3;
+    const Vec3* v[4] = {&apex, &m, &cf, &ce};
+    for (int g = 0; g < 4; ++g) {
+      Vec3 xg{0, 0, 0};
+      for (int k = 0; k < 4; ++k)
+        for (int r = 0; r < 3; ++r) xg[r] += (k == g ? qa : qb) * (*v[k])[r];
+      f(xg, val.data());
+      for (int c = 0; c < n_comp; ++c) out[static_cast<std::size_t>(n_comp) * i + c] += 0.25 * vol * val[c];
+    }
+  };
+  forEachDualTriangle<1>(mesh, d, {x.data()},
+                         [&](int, double, int p, int q, const Points<1>& m, const Points<1>& cf, const Points<1>& ce) {
+                           const Vec3 s = triangleAreaVector(m[0], ce[0], cf[0]);
+                           add(p, at(x, p), m[0], cf[0], ce[0], s, 1.0);
+                           add(q, at(x, q), m[0], cf[0], ce[0], s, -1.0);
+                         });
+  return out;
+}
+
 }  // namespace flexflight::aero

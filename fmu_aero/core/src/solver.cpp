@@ -269,7 +269,21 @@ void Solver::computeResidual(const double* U, double* R) {
   }
   assembleEdges(R);
   addBoundaryFluxes(R);
+  if (!source_.empty()) {
+    const int n = kNVar * part_.n_owned;
+#pragma omp parallel for schedule(static) num_threads(opt_.threads)
+    for (int a = 0; a < n; ++a) R[a] -= source_[a];
+  }
   comm_->exchangeHalo(part_, R, kNVar);
+}
+
+void Solver::setSource(std::vector<double> q) {
+  const std::size_t n = static_cast<std::size_t>(kNVar) * geom_.dual().n_nodes;
+  if (!q.empty() && q.size() != n)
+    throw ConfigurationError("setSource: " + std::to_string(q.size()) + " values for " +
+                             std::to_string(geom_.dual().n_nodes) + " nodes (need " + std::to_string(kNVar) +
+                             " per node, or none)");
+  source_ = std::move(q);
 }
 
 const std::vector<double>& Solver::residual() {

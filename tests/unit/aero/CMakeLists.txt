@@ -1,9 +1,11 @@
 # Unit and verification tests of the aero core. Meshes are generated from the .geo scripts in
 # geo/ with the gmsh CLI at build time (ASCII and binary MSH 4.1).
+# A missing mesher is a configure error, never a silent skip of the aero tests.
 find_program(GMSH_EXECUTABLE gmsh)
 if(NOT GMSH_EXECUTABLE)
-  message(WARNING "gmsh not found: aero tests that need meshes are not built")
-  return()
+  message(FATAL_ERROR "gmsh not found: the aero tests generate their meshes with it. Install it "
+                      "(scripts/install-deps.sh installs the Debian package gmsh) or pass "
+                      "-DGMSH_EXECUTABLE=/path/to/gmsh.")
 endif()
 set(AERO_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshes)
 set(AERO_GEO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/geo)
@@ -43,6 +45,28 @@ aero_mesh(tube_200 tube.geo -setnumber N 200)
 aero_mesh(plate plate.geo)
 aero_mesh(plate_coarse plate.geo -setnumber h 0.1)
 aero_mesh(blayer blayer.geo)
+# Manufactured-solution grid sequences (test_mms.cpp): unit cube, tetrahedra and mixed cells.
+foreach(N 8 16 32)
+  aero_mesh(mms_tet_${N} cube.geo -setnumber N ${N} -setnumber cells 0 BINARY)
+  aero_mesh(mms_prism_${N} cube.geo -setnumber N ${N} -setnumber cells 1 BINARY)
+  aero_mesh(mms_hex_${N} cube.geo -setnumber N ${N} -setnumber cells 2 BINARY)
+endforeach()
+aero_mesh(mms_tet_1 box.geo -setnumber h 0.125)
+aero_mesh(mms_tet_2 box.geo -setnumber h 0.1)
+aero_mesh(mms_tet_3 box.geo -setnumber h 0.0833333333)
+aero_mesh(mms_tet_4 box.geo -setnumber h 0.0625)
+aero_mesh(mms_mixed_1 mixed.geo -setnumber h 0.125)
+aero_mesh(mms_mixed_2 mixed.geo -setnumber h 0.1)
+aero_mesh(mms_mixed_3 mixed.geo -setnumber h 0.0833333333)
+aero_mesh(mms_mixed_4 mixed.geo -setnumber h 0.0625)
+option(FLEXFLIGHT_AERO_MMS_FINE "opt-in finer manufactured-solution sequences (minutes)" OFF)
+if(FLEXFLIGHT_AERO_MMS_FINE)
+  foreach(N 24 48)
+    aero_mesh(mms_hex_${N} cube.geo -setnumber N ${N} -setnumber cells 2 BINARY)
+  endforeach()
+  aero_mesh(mms_tet_5 box.geo -setnumber h 0.045 BINARY)
+  aero_mesh(mms_tet_6 box.geo -setnumber h 0.03125 BINARY)
+endif()
 add_custom_command(OUTPUT ${AERO_MESH_DIR}/pyramids_bin.msh
   COMMAND ${GMSH_EXECUTABLE} ${AERO_GEO_DIR}/pyramids.msh -save -bin -format msh41
           -o ${AERO_MESH_DIR}/pyramids_bin.msh > ${AERO_MESH_DIR}/pyramids_bin.log
@@ -58,7 +82,8 @@ add_executable(aero_flow_tests
   test_wedge.cpp
   test_unsteady.cpp
   test_conservation.cpp
-  test_rest.cpp)
+  test_rest.cpp
+  test_mms.cpp)
 add_executable(aero_ale_tests
   test_ale.cpp)
 # Mesh deformation, control surfaces, mesh quality, spline transfer (issue 9).
@@ -72,7 +97,8 @@ add_executable(aero_pitching_tests
 foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_motion_tests aero_pitching_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
-  target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}")
+  target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}"
+                             $<$<BOOL:${FLEXFLIGHT_AERO_MMS_FINE}>:AERO_MMS_FINE>)
   if(t STREQUAL aero_pitching_tests)
     gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "aero;validation")
   else()

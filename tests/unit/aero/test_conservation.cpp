@@ -1,9 +1,11 @@
-// Discrete conservation: edge fluxes telescope, so only boundary fluxes change the totals;
-// steady subsonic flow over a smooth bump: the entropy error vanishes with refinement.
+// Conservation in a closed box over an unsteady BDF2 run (momentum change = wall pressure
+// impulse, computed from the boundary faces independently of the scheme); steady subsonic flow
+// over a smooth bump: the entropy error vanishes with refinement.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
-#include <random>
+#include <cstdio>
 
 #include "flexflight/aero/solver.hpp"
 
@@ -68,41 +70,96 @@ TEST(AeroBump, EntropyErrorVanishesWithRefinement) {
   EXPECT_GT(std::log(e[0] / e[2]) / std::log(h[0] / h[2]), 1.5);
 }
 
-TEST(AeroConservation, EdgeFluxesTelescopeToRoundOff) {
-  // Closed duct (walls only), arbitrary state: the summed mass and energy residuals vanish
-  // (no flux through walls), momentum sums to the wall pressure force.
-  SolverOptions opt;
-  FreeStream inf;
-  Solver s(readGmsh(meshPath("bump_1.msh")), opt, inf);
-  for (const char* b : {"inlet", "outlet", "wall", "top", "symmetry"}) s.setBoundary(b, BoundaryKind::SlipWall);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0.5, 1.5);
-  s.initialize([&](const Vec3&, double* W) {
-    W[0] = u(rng);
-    W[1] = u(rng) - 1;
-    W[2] = u(rng) - 1;
-    W[3] = u(rng) - 1;
-    W[4] = u(rng);
-  });
-  const auto& R = s.residual();
-  double mass = 0, energy = 0, scale_m = 0, scale_e = 0;
-  for (int i = 0; i < s.dual().n_nodes; ++i) {
-    mass += R[5 * i];
-    energy += R[5 * i + 4];
-    scale_m += std::fabs(R[5 * i]);
-    scale_e += std::fabs(R[5 * i + 4]);
-  }
-  std::printf("sum of mass residuals %.3e of %.3e, energy %.3e of %.3e\n", mass, scale_m, energy, scale_e);
-  EXPECT_LT(std::fabs(mass), 1e-14 * scale_m);
-  EXPECT_LT(std::fabs(energy), 1e-14 * scale_e);
-  const Loads L = s.loads({"inlet", "outlet", "wall", "top", "symmetry"}, {0, 0, 0}, 0.0);
-  for (int k = 0; k < 3; ++k) {
-    double mom = 0, scale = 0;
-    for (int i = 0; i < s.dual().n_nodes; ++i) {
-      mom += R[5 * i + 1 + k];
-      scale += std::fabs(R[5 * i + 1 + k]);
+namespace {
+// Pressure force of the fluid on the closed surface, from the mesh's boundary faces alone (face
+// area vector by cross products times the mean of its nodal pressures): independent of the
+// dual metrics, the boundary flux and Solver::loads().
+Vec3 wallForceFromFaces(const Solver& s) {
+  const Mesh& m = s.mesh();
+  const auto& x = s.dual().xyz;
+  Vec3 F{0, 0, 0};
+  for (int b = 0; b < m.nFaces(); ++b) {
+    const int k0 = m.face_ptr[b], n = m.face_ptr[b + 1] - k0;
+    double pm = 0;
+    Vec3 A{0, 0, 0};
+    for (int k = 0; k < n; ++k) {
+      const int a = m.face_nodes[k0 + k], c = m.face_nodes[k0 + (k + 1) % n];
+      pm += s.pressure(a) / n;
+      // Area vector of a planar polygon: half the sum of x_a x x_c around it.
+      A[0] += 0.5 * (x[3 * a + 1] * x[3 * c + 2] - x[3 * a + 2] * x[3 * c + 1]);
+      A[1] += 0.5 * (x[3 * a + 2] * x[3 * c] - x[3 * a] * x[3 * c + 2]);
+      A[2] += 0.5 * (x[3 * a] * x[3 * c + 1] - x[3 * a + 1] * x[3 * c]);
     }
-    EXPECT_NEAR(mom, L.force[k], 1e-13 * scale) << "momentum component " << k;
+    for (int k = 0; k < 3; ++k) F[k] += pm * A[k];
+  }
+  return F;
+}
+
+// Totals of the conservative variables, sum of V_i U_i.
+std::array<double, 5> totals(const Solver& s) {
+  std::array<double, 5> t{};
+  for (int i = 0; i < s.dual().n_nodes; ++i)
+    for (int k = 0; k < 5; ++k) t[k] += s.dual().volume[i] * s.state()[5 * i + k];
+  return t;
+}
+}  // namespace
+
+TEST(AeroConservation, ClosedBoxMomentumChangeEqualsWallPressureImpulse) {
+  // A closed box (slip walls) with an off-centre pressure pulse and a swirl, 40 BDF2 steps:
+  // mass and energy stay constant, and the momentum changes only by the pressure force of the
+  // walls, dP/dt = -F_wall. Per step the BDF2 difference of P equals -F_wall at the new level
+  // (to the inner-iteration tolerance); over the run, P(T) - P(0) equals the trapezoidal time
+  // integral of -F_wall to the time-discretization error (the trapezoidal rule is not the
+  // quadrature BDF2 implies).
+  SolverOptions opt;
+  opt.cfl_inner = 50;
+  FreeStream inf;
+  inf.rho = 1;
+  inf.p = 1 / 1.4;  // c = 1
+  Solver s(readGmsh(meshPath("box_fine.msh")), opt, inf);
+  for (const char* b : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) s.setBoundary(b, BoundaryKind::SlipWall);
+  s.initialize([](const Vec3& x, double* W) {
+    const double r2 = (x[0] - 0.35) * (x[0] - 0.35) + (x[1] - 0.6) * (x[1] - 0.6) + (x[2] - 0.45) * (x[2] - 0.45);
+    const double g = std::exp(-r2 / 0.02);
+    W[0] = 1 + 0.2 * g;
+    W[1] = 0.2 * g * (x[1] - 0.6) / 0.15;
+    W[2] = -0.2 * g * (x[0] - 0.35) / 0.15;
+    W[3] = 0.05;
+    W[4] = (1 + 0.3 * g) / 1.4;
+  });
+  const double dt = 0.02;
+  const int steps = 40;  // t = 0.8: the pulse reflects from every wall
+  std::vector<std::array<double, 5>> T{totals(s)};
+  std::vector<Vec3> F{wallForceFromFaces(s)};
+  s.startUnsteady();
+  double worst_step = 0, F_scale = 0;
+  for (int n = 0; n < steps; ++n) {
+    s.step(dt, 100, 11);
+    T.push_back(totals(s));
+    F.push_back(wallForceFromFaces(s));
+    const Loads L = s.loads({"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}, {0, 0, 0}, 0.0);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(L.force[k], F[n + 1][k], 1e-13 * inf.p) << "step " << n << " component " << k;
+      F_scale = std::max(F_scale, std::fabs(F[n + 1][k]));
+      // BDF1 on the first step, then BDF2 (constant step): (c0 P^n+1 - c1 P^n + c2 P^n-1) / dt.
+      const double dP = n == 0 ? T[1][1 + k] - T[0][1 + k]
+                               : 1.5 * T[n + 1][1 + k] - 2 * T[n][1 + k] + 0.5 * T[n - 1][1 + k];
+      worst_step = std::max(worst_step, std::fabs(dP / dt + F[n + 1][k]));
+    }
+  }
+  std::printf("closed box: max |F_wall| %.4e, worst per-step |dP/dt + F_wall| %.3e\n", F_scale, worst_step);
+  EXPECT_GT(F_scale, 1e-3);  // the walls do push
+  EXPECT_LT(worst_step, 5e-12 * F_scale);  // 7.6e-13 measured (inner iterations 11 decades)
+  for (int k : {0, 4}) EXPECT_NEAR(T.back()[k], T[0][k], 1e-12 * T[0][k]) << "total of equation " << k;
+  // From the end of the first (BDF1, first-order) step on, so that only BDF2's and the
+  // trapezoidal rule's O(dt^2) errors separate the two.
+  for (int k = 0; k < 3; ++k) {
+    double impulse = 0;
+    for (int n = 1; n < steps; ++n) impulse -= 0.5 * dt * (F[n][k] + F[n + 1][k]);
+    const double dP = T.back()[1 + k] - T[1][1 + k];
+    std::printf("  momentum %c: change %+.6e, wall impulse %+.6e\n", "xyz"[k], dP, impulse);
+    // Quadrature difference measured: 2.8e-5 (z), 2.6e-6 (x, y) against the bound 3.3e-5.
+    EXPECT_NEAR(dP, impulse, 3e-4 * F_scale * (steps - 1) * dt) << "component " << k;
   }
 }
 

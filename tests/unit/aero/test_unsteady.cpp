@@ -112,20 +112,24 @@ TEST(AeroSod, DensityL1ErrorConvergesSecondOrderLimited) {
   const double e50 = sodL1(50, 2), e100 = sodL1(100, 2), e200 = sodL1(200, 2);
   const double r1 = std::log2(e50 / e100), r2 = std::log2(e100 / e200);
   std::printf("Sod, 2nd order: L1(rho) = %.4e %.4e %.4e, rates %.2f %.2f\n", e50, e100, e200, r1, r2);
-  // Discontinuities bound the rate by about 2/3 (contact) to 1 (shock) for limited MUSCL.
-  EXPECT_LT(e100, e50);
-  EXPECT_LT(e200, e100);
-  EXPECT_GT(r1, 0.6);
-  EXPECT_GT(r2, 0.6);
-  EXPECT_LT(e200, 6e-3);
+  // Discontinuities bound the L1 rate below 1 (contact ~2/3 for first order, shock 1); limited
+  // MUSCL achieves 0.92 and 0.91 here (first order: 0.63, the next test), errors within 2 %
+  // of the values in docs/theory.md.
+  EXPECT_NEAR(e50, 1.442e-2, 0.02 * 1.442e-2);
+  EXPECT_NEAR(e100, 7.641e-3, 0.02 * 7.641e-3);
+  EXPECT_NEAR(e200, 4.053e-3, 0.02 * 4.053e-3);
+  EXPECT_GT(r1, 0.85);
+  EXPECT_GT(r2, 0.85);
 }
 
 TEST(AeroSod, FirstOrderConvergesAndIsLessAccurate) {
   const double e50 = sodL1(50, 1), e100 = sodL1(100, 1);
   std::printf("Sod, 1st order: L1(rho) = %.4e %.4e, rate %.2f\n", e50, e100, std::log2(e50 / e100));
-  EXPECT_LT(e100, e50);
-  EXPECT_GT(std::log2(e50 / e100), 0.4);
-  EXPECT_GT(e100, sodL1(100, 2));
+  EXPECT_NEAR(e50, 3.346e-2, 0.02 * 3.346e-2);
+  EXPECT_NEAR(e100, 2.156e-2, 0.02 * 2.156e-2);
+  EXPECT_NEAR(std::log2(e50 / e100), 0.63, 0.05);
+  // The second-order scheme is 2.8 times more accurate at N = 100.
+  EXPECT_GT(e100, 2.5 * sodL1(100, 2));
 }
 
 TEST(AeroSod, AusmPlusUpStartsFromRest) {

@@ -113,8 +113,11 @@ void checkWedge(Solver& s, double& p_ratio, double& beta_deg, double M = 2.0) {
   beta_deg = std::atan(1 / slope) * 180 / M_PI;
   std::printf("wedge: p2/p1 = %.5f (exact %.5f), beta = %.3f deg (exact %.3f)\n", p_ratio, p2, beta_deg,
               beta * 180 / M_PI);
-  EXPECT_NEAR(p_ratio, p2, 0.01 * p2);
-  EXPECT_NEAR(beta_deg, beta * 180 / M_PI, 0.01 * beta * 180 / M_PI);
+  // Achieved (docs/theory.md): p2/p1 within 0.0075 %, beta within 0.11 %. These are shock
+  // checks (any conservative scheme gets Rankine-Hugoniot right); the order of accuracy is
+  // tested by the manufactured solutions of test_mms.cpp.
+  EXPECT_NEAR(p_ratio, p2, 2e-4 * p2);
+  EXPECT_NEAR(beta_deg, beta * 180 / M_PI, 2.5e-3 * beta * 180 / M_PI);
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 // the solver: reverse Cuthill-McKee + Sharov-Nakahashi level renumbering of the nodes, edges
 // sorted and grouped for locality, groups coloured so that an OpenMP loop over the groups of
 // one colour never writes a node twice (no atomics, thread-count-independent sums).
+#include <functional>
 #include <vector>
 
 #include "flexflight/aero/mesh.hpp"
@@ -89,6 +90,14 @@ DualMesh buildDualMesh(Mesh& mesh, const DualOptions& opt = {});
 /// Recompute dual-face normals, dual volumes and boundary normals from node positions x
 /// (3 per node, solver numbering) without changing the topology.
 void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& dual);
+
+/// Integral of a field f over every dual (control) volume, n_comp values per node: f(x, out)
+/// writes n_comp values at x. Each dual cell is the union of the tetrahedra (x_p, edge midpoint,
+/// face centroid, cell centroid) whose volumes make dual.volume, each integrated by the 4-point
+/// degree-2 rule: exact for quadratic f, so a volume source (e.g. of a manufactured solution)
+/// adds no error of its own to a second-order scheme. Positions from dual.xyz.
+std::vector<double> integrateOverDualCells(const Mesh& mesh, const DualMesh& dual, int n_comp,
+                                           const std::function<void(const Vec3& x, double* f)>& f);
 
 /// Volumes swept by the dual faces when the nodes move on straight lines from x0 to x1: per edge
 /// (oriented edge_i -> edge_j, as S) and per boundary vertex (outward).

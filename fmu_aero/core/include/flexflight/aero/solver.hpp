@@ -153,6 +153,12 @@ class Solver {
   /// numbering, or the last setNodePositions); metrics are rotated, not recomputed.
   void setNextRigidTransform(const RigidTransform& T);
 
+  /// Volume source q of V dU/dt + R(U) = q: kNVar values per node, already integrated over the
+  /// control volume (e.g. by integrateOverDualCells); R(U) then includes -q. Empty: no source.
+  /// Not moved with the grid: set it again after the grid changes. Manufactured-solution tests
+  /// use it.
+  void setSource(std::vector<double> q);
+
   /// Residual of the spatial operator at the current state (kNVar per node, per control volume).
   const std::vector<double>& residual();
   ResidualNorms residualNorms(const std::vector<double>& R) const;
@@ -216,6 +222,7 @@ class Solver {
   std::vector<double> U_, R_, dU_, W_;
   std::vector<double> lam_edge_, lam_node_, flux_edge_;
   std::vector<double> U_n_, U_nm1_, Rt_, U_start_;
+  std::vector<double> source_;  // integrated volume source, kNVar per node (empty: none)
   double time_ = 0, dt_prev_ = 0;
   int n_steps_ = 0;
 };
