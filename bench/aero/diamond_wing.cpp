@@ -7,7 +7,7 @@
 // is found from the history and its wall time reported.
 // usage: diamond_wing <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C]
 //                     [--cfl-max C] [--growth G] [--tol T] [--csv file] [--threads 1,2]
-//                     [--sweep levels|blocks]
+//                     [--sweep levels|blocks] [--no-limiter] [--venkat-k K]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,7 +63,8 @@ int run(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: %s <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C] [--cfl-max C]"
-                 " [--growth G] [--tol T] [--csv file] [--threads 1,2] [--sweep levels|blocks]\n",
+                 " [--growth G] [--tol T] [--csv file] [--threads 1,2] [--sweep levels|blocks]"
+                 " [--no-limiter] [--venkat-k K]\n",
                  argv[0]);
     return 2;
   }
@@ -82,6 +83,8 @@ int run(int argc, char** argv) {
     else if (a == "--cfl-max") opt.cfl_max = std::atof(arg(k, argc, argv));
     else if (a == "--growth") opt.cfl_growth = std::atof(arg(k, argc, argv));
     else if (a == "--tol") tol = std::atof(arg(k, argc, argv));
+    else if (a == "--no-limiter") opt.limiter = false;
+    else if (a == "--venkat-k") opt.venkat_K = std::atof(arg(k, argc, argv));
     else if (a == "--csv") csv = arg(k, argc, argv);
     else if (a == "--sweep") {
       const std::string v = arg(k, argc, argv);
@@ -115,9 +118,9 @@ int run(int argc, char** argv) {
   const double q = 0.5 * inf.rho * 4.0, S_ref = 0.5;
 
   std::printf("mesh %s: %d cells, %d nodes; read %.2f s\n", path.c_str(), cells, int(mesh.x.size()), read_wall);
-  std::printf("flux %s, order %d, LU-SGS sweeps %s, cfl %g -> %g (x%g), stop at %g decades or %d iterations, "
-              "tolerance %g\n",
-              opt.flux == FluxScheme::Roe ? "roe" : "ausm+up", opt.order,
+  std::printf("flux %s, order %d, limiter %s (K %g), LU-SGS sweeps %s, cfl %g -> %g (x%g), stop at %g decades or "
+              "%d iterations, tolerance %g\n",
+              opt.flux == FluxScheme::Roe ? "roe" : "ausm+up", opt.order, opt.limiter ? "on" : "off", opt.venkat_K,
               opt.sweep_parallel == SweepParallel::Blocks ? "blocks" : "levels", opt.cfl, opt.cfl_max,
               opt.cfl_growth, orders, max_iter, tol);
 
