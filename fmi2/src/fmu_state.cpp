@@ -93,9 +93,11 @@ void checkVariables(const std::vector<std::uint8_t>& bytes) {
   if (!r.atEnd()) throw ff::Error("FMU state: variable values do not match this model's variables");
 }
 
+// A state fmi2GetFMUstate can snapshot (never stepInProgress or fatal: an instance set to those
+// refused fmi2FreeFMUstate, and the state leaked; found by tests/fuzz fmu_state).
 bool isState(unsigned s) {
-  for (State k : {State::instantiated, State::initializationMode, State::stepComplete, State::stepInProgress,
-                  State::stepFailed, State::stepCanceled, State::terminated, State::error})
+  for (State k : {State::instantiated, State::initializationMode, State::stepComplete, State::stepFailed,
+                  State::stepCanceled, State::terminated, State::error})
     if (s == static_cast<unsigned>(k)) return true;
   return false;
 }
