@@ -39,6 +39,17 @@ Eigen::MatrixXd rigidBasis(const FeModel& model, const Assembly& a) {
     }
     R = Rn.leftCols(kept);
   }
+  // Columns that coincide on the free DOFs (a planar model off the origin: with rx fixed, the
+  // rotation about x leaves only uz = y, the z translation again) would give R v = 0, a
+  // zero-energy "rigid mode" of round-off that the projection then removes from the elastic
+  // space. An orthonormal basis of R's range keeps each motion once.
+  {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeThinU);
+    const Eigen::VectorXd& sv = svd.singularValues();
+    int rank = 0;
+    while (rank < sv.size() && sv(rank) > 1e-8 * sv(0)) ++rank;
+    if (rank < R.cols()) R = svd.matrixU().leftCols(rank);
+  }
   const int nc = static_cast<int>(R.cols());
   const Eigen::MatrixXd A = R.transpose() * (a.K * R);
   double scale = 0.0;  // what R^T K R would be without cancellation

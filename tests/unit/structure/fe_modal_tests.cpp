@@ -127,6 +127,28 @@ TEST(BeamModes, PlanarPinnedFreeHasOneMechanism) {
   EXPECT_LT(relErr(std::sqrt(r.omega2(1)), p.omegaXZ(7.0686)), kTol);
 }
 
+// A planar model off the origin: with rx fixed, the rotation about x leaves only uz = y on the
+// free DOFs, the z translation again. Counted twice, the pair gave a zero-energy "rigid mode" of
+// round-off that removed the first bending mode (a panel strip at y = 0.025 m: 77 Hz, not 9.68 Hz).
+TEST(BeamModes, PlanarModelOffTheOriginKeepsItsFirstMode) {
+  const BeamProps p;
+  for (const bool clamped : {true, false}) {
+    FeModel m = makeBeam(p, 20);
+    for (auto& x : m.nodes) x.y() += 0.025;
+    m.fixEverywhere(kUy | kRx | kRz);
+    if (clamped) {
+      m.clamp(0);
+    } else {
+      m.pin(0);
+      m.pin(static_cast<int>(m.nodes.size()) - 1);
+    }
+    const ModalResult r = modalAnalysis(m, {3});
+    EXPECT_EQ(r.rigid_phi.cols(), 0) << (clamped ? "clamped" : "pinned-pinned");
+    const double betaL1 = clamped ? 1.8751 : M_PI;
+    EXPECT_LT(relErr(std::sqrt(r.omega2(0)), p.omegaXZ(betaL1)), kTol) << (clamped ? "clamped" : "pinned-pinned");
+  }
+}
+
 TEST(BeamModes, TorsionAndAxialOfCantilever) {
   const BeamProps p;
   FeModel m = makeBeam(p, 20);
