@@ -1,7 +1,7 @@
 # FMU importer of the master: unzip, modelDescription parsing and validation, dlopen'ed slaves,
 # and the `info` / `check` commands.
 add_library(flexflight_importer STATIC
-  model_description.cpp validate_schema.cpp validate_rules.cpp fmu_archive.cpp fmu_slave.cpp slave.cpp commands.cpp)
+  model_description.cpp validate_schema.cpp validate_rules.cpp structured_name.cpp fmu_archive.cpp fmu_slave.cpp slave.cpp commands.cpp)
 target_include_directories(flexflight_importer
   PUBLIC ${PROJECT_SOURCE_DIR}/master/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmi2/include)

@@ -37,4 +37,8 @@ std::vector<Violation> checkRules(const ModelDescription& md);
 // True if s is a valid C identifier (modelIdentifier, which names the .so and may prefix functions).
 bool isCIdentifier(const std::string& s);
 
+// What is wrong with name under FMI 2.0's structured naming convention (section 2.2.9); empty
+// if it is a structured name.
+std::string structuredNameError(const std::string& name);
+
 }  // namespace flexflight::master
