@@ -9,8 +9,8 @@ that scenarios connect by name. After editing, run
   python3 fmu_aero/tools/write_aero_xml.py modelDescriptions/aero.xml
 and review the diff (`flexflight check build/fmus/aero.fmu` validates the schema and the rules).
 """
+import os
 import sys
-from xml.sax.saxutils import quoteattr
 
 N_MODES = 16     # fixed maximum, as in structure.xml
 N_CONTROLS = 4   # control surfaces
@@ -23,19 +23,11 @@ UNITS = [
 ]
 DISPLAY = {"rad": "deg", "rad/s": "deg/s"}
 
-V = []  # (name, causality, variability, type, start, unit, description, extra attrs)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "fmi2", "tools"))
+from model_description import Variables, write  # noqa: E402  (the writer shared by the FMUs)
 
-
-def par(name, start, unit, desc, typ="Real", extra=""):
-    V.append((name, "parameter", "fixed", typ, start, unit, desc, extra))
-
-
-def inp(name, unit, desc):
-    V.append((name, "input", "continuous", "Real", "0", unit, desc, ""))
-
-
-def out(name, unit, desc, typ="Real", variability="continuous"):
-    V.append((name, "output", variability, typ, None, unit, desc, ""))
+VARS = Variables()
+par, inp, out = VARS.par, VARS.inp, VARS.out
 
 
 # --- parameters: model and files ---
@@ -149,69 +141,33 @@ out("residual_drop", None, "decades the residual fell in the last step's inner i
 out("min_cell_quality", None, "worst cell quality of the current mesh (1 for piston: the mesh does not move)")
 
 
+HEADER = [
+    '<?xml version="1.0" encoding="UTF-8"?>',
+    '<!-- FlexFlight aero FMU. Source of truth of the FMU\'s variables (the build generates the value-reference',
+    '     table from it). Authored with fmu_aero/tools/write_aero_xml.py; frames and signs: docs/conventions.md. -->',
+    '<fmiModelDescription fmiVersion="2.0" modelName="aero" guid="{8d2e6b41-3f7a-4c59-9e0d-a7c1b5f24e68}"',
+    '  description="FlexFlight aerodynamics: third-order piston theory or finite-volume Euler CFD on the vehicle\'s '
+    'wall, moving with the flight state and deforming with the structure\'s modes; loads in body axes about O_b '
+    'and generalized forces"',
+    '  author="FlexFlight" version="0.1.0" generationTool="FlexFlight" variableNamingConvention="structured"'
+    ' numberOfEventIndicators="0">',
+    '  <CoSimulation modelIdentifier="aero" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"',
+    '    canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"'
+    ' canBeInstantiatedOnlyOncePerProcess="false"',
+    '    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"'
+    ' providesDirectionalDerivative="false"/>',
+]
+
+
 def main(path):
-    L = []
-    w = L.append
-    w('<?xml version="1.0" encoding="UTF-8"?>')
-    w('<!-- FlexFlight aero FMU. Source of truth of the FMU\'s variables (the build generates the value-reference')
-    w('     table from it). Authored with fmu_aero/tools/write_aero_xml.py; frames and signs: docs/conventions.md. -->')
-    w('<fmiModelDescription fmiVersion="2.0" modelName="aero" guid="{8d2e6b41-3f7a-4c59-9e0d-a7c1b5f24e68}"')
-    w('  description="FlexFlight aerodynamics: third-order piston theory or finite-volume Euler CFD on the vehicle\'s '
-      'wall, moving with the flight state and deforming with the structure\'s modes; loads in body axes about O_b '
-      'and generalized forces"')
-    w('  author="FlexFlight" version="0.1.0" generationTool="FlexFlight" variableNamingConvention="structured"'
-      ' numberOfEventIndicators="0">')
-    w('  <CoSimulation modelIdentifier="aero" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"')
-    w('    canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"'
-      ' canBeInstantiatedOnlyOncePerProcess="false"')
-    w('    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"'
-      ' providesDirectionalDerivative="false"/>')
-    w('  <UnitDefinitions>')
-    for name, base, disp in UNITS:
-        if disp:
-            w(f'    <Unit name="{name}"><BaseUnit {base}/><DisplayUnit name="{disp[0]}" factor="{disp[1]}"/></Unit>')
-        else:
-            w(f'    <Unit name="{name}"><BaseUnit {base}/></Unit>')
-    w('  </UnitDefinitions>')
-    w('  <LogCategories>')
-    for c, d in (("logEvents", "initialization, parameter summary"),
-                 ("logStatusWarning", "warnings (e.g. piston theory below Mach 1.3)"),
-                 ("logStatusDiscard", "steps discarded (divergence, inverted cell; the state before the step is kept)"),
-                 ("logStatusError", "errors, naming the parameter, file or marker"),
-                 ("logStatusFatal", "fatal errors"), ("logAll", "everything")):
-        w(f'    <Category name="{c}" description="{d}"/>')
-    w('  </LogCategories>')
-    w('  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>')
-    w('  <ModelVariables>')
-    for i, (name, caus, var, typ, start, unit, desc, extra) in enumerate(V, start=1):
-        attrs = f'name="{name}" valueReference="{i}" causality="{caus}" variability="{var}"'
-        w(f'    <ScalarVariable {attrs} description={quoteattr(desc)}>')
-        t = f'<{typ}'
-        if unit:
-            t += f' unit="{unit}"'
-            if unit in DISPLAY:
-                t += f' displayUnit="{DISPLAY[unit]}"'
-        if extra:
-            t += " " + extra
-        if start is not None:
-            t += f' start={quoteattr(start)}'
-        w(f'      {t}/>')
-        w('    </ScalarVariable>')
-    w('  </ModelVariables>')
-    w('  <ModelStructure>')
-    outs = [i for i, v in enumerate(V, start=1) if v[1] == "output"]
-    w('    <Outputs>')
-    for i in outs:
-        w(f'      <Unknown index="{i}"/>')
-    w('    </Outputs>')
-    w('    <InitialUnknowns>')
-    for i in outs:
-        w(f'      <Unknown index="{i}"/>')
-    w('    </InitialUnknowns>')
-    w('  </ModelStructure>')
-    w('</fmiModelDescription>')
-    with open(path, "w") as f:
-        f.write("\n".join(L) + "\n")
+    write(path, VARS, header=HEADER,
+          units=UNITS, display=DISPLAY,
+          log_categories=(("logEvents", "initialization, parameter summary"),
+                          ("logStatusWarning", "warnings (e.g. piston theory below Mach 1.3)"),
+                          ("logStatusDiscard", "steps discarded (divergence, inverted cell; the state before the step is kept)"),
+                          ("logStatusError", "errors, naming the parameter, file or marker"),
+                          ("logStatusFatal", "fatal errors"), ("logAll", "everything")),
+          default_experiment='startTime="0" stopTime="1" stepSize="0.001"')
 
 
 if __name__ == "__main__":

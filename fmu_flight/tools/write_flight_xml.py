@@ -7,8 +7,8 @@ index, direct-feedthrough dependencies on the inputs). After editing, run
   python3 fmu_flight/tools/write_flight_xml.py modelDescriptions/flight.xml
 and review the diff; then validate with xmllint against the FMI 2.0 schema.
 """
+import os
 import sys
-from xml.sax.saxutils import quoteattr
 
 DEG = "57.29577951308232"
 UNITS = [
@@ -22,19 +22,11 @@ UNITS = [
 ]
 DISPLAY = {"rad": "deg", "rad/s": "deg/s", "rad/s2": "deg/s2"}
 
-V = []  # (name, causality, variability, type, start, unit, description, extra attrs)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "fmi2", "tools"))
+from model_description import Variables, write  # noqa: E402  (the writer shared by the FMUs)
 
-
-def par(name, start, unit, desc, typ="Real", extra=""):
-    V.append((name, "parameter", "fixed", typ, start, unit, desc, extra))
-
-
-def inp(name, unit, desc):
-    V.append((name, "input", "continuous", "Real", "0", unit, desc, ""))
-
-
-def out(name, unit, desc, typ="Real", variability="continuous", deps=""):
-    V.append((name, "output", variability, typ, None, unit, desc, deps))
+VARS = Variables()
+par, inp, out = VARS.par, VARS.inp, VARS.out
 
 
 # --- parameters ---
@@ -133,75 +125,37 @@ for c, start in (("x", "0"), ("y", "1"), ("z", "0")):
         "(any nonzero length; init.p/q/r must be along it)")
 
 
+HEADER = [
+    '<?xml version="1.0" encoding="UTF-8"?>',
+    '<!-- FlexFlight flight FMU. Source of truth of the FMU\'s variables (the build generates the value-reference',
+    '     table from it). Authored with fmu_flight/tools/write_flight_xml.py; frames and signs: docs/conventions.md. -->',
+    '<fmiModelDescription fmiVersion="2.0" modelName="flight" guid="{5f0c2a7e-9b3d-4e1a-8c6f-f11e0a2b3c4d}"',
+    '  description="FlexFlight flight mechanics: rigid-body 6-DOF in quasi-coordinates (body axes) with centre-of-mass '
+    'offset, elastic inertial loads, ISA 1976 atmosphere, constrained dof modes; ARKODE ERK integration"',
+    '  author="FlexFlight" version="0.1.0" generationTool="FlexFlight" variableNamingConvention="structured"'
+    ' numberOfEventIndicators="0">',
+    '  <CoSimulation modelIdentifier="flight" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"',
+    '    canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"'
+    ' canBeInstantiatedOnlyOncePerProcess="false"',
+    '    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"'
+    ' providesDirectionalDerivative="false"/>',
+]
+
+
 def main(path):
-    index = {v[0]: i + 1 for i, v in enumerate(V)}
-    L = []
-    w = L.append
-    w('<?xml version="1.0" encoding="UTF-8"?>')
-    w('<!-- FlexFlight flight FMU. Source of truth of the FMU\'s variables (the build generates the value-reference')
-    w('     table from it). Authored with fmu_flight/tools/write_flight_xml.py; frames and signs: docs/conventions.md. -->')
-    w('<fmiModelDescription fmiVersion="2.0" modelName="flight" guid="{5f0c2a7e-9b3d-4e1a-8c6f-f11e0a2b3c4d}"')
-    w('  description="FlexFlight flight mechanics: rigid-body 6-DOF in quasi-coordinates (body axes) with centre-of-mass '
-      'offset, elastic inertial loads, ISA 1976 atmosphere, constrained dof modes; ARKODE ERK integration"')
-    w('  author="FlexFlight" version="0.1.0" generationTool="FlexFlight" variableNamingConvention="structured"'
-      ' numberOfEventIndicators="0">')
-    w('  <CoSimulation modelIdentifier="flight" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"')
-    w('    canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false"'
-      ' canBeInstantiatedOnlyOncePerProcess="false"')
-    w('    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"'
-      ' providesDirectionalDerivative="false"/>')
-    w('  <UnitDefinitions>')
-    for name, base, disp in UNITS:
-        if disp:
-            w(f'    <Unit name="{name}"><BaseUnit {base}/><DisplayUnit name="{disp[0]}" factor="{disp[1]}"/></Unit>')
-        else:
-            w(f'    <Unit name="{name}"><BaseUnit {base}/></Unit>')
-    w('  </UnitDefinitions>')
-    w('  <LogCategories>')
-    for c, d in (("logEvents", "initialization, parameter summary, requested ends"),
-                 ("logStatusWarning", "warnings (e.g. altitude outside the ISA range)"),
-                 ("logStatusDiscard", "steps discarded"), ("logStatusError", "errors, naming the variable or call"),
-                 ("logStatusFatal", "fatal errors"), ("logAll", "everything")):
-        w(f'    <Category name="{c}" description="{d}"/>')
-    w('  </LogCategories>')
-    w('  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>')
-    w('  <ModelVariables>')
-    for i, (name, caus, var, typ, start, unit, desc, extra) in enumerate(V, start=1):
-        attrs = f'name="{name}" valueReference="{i}" causality="{caus}" variability="{var}"'
-        w(f'    <!-- index {i} -->')
-        w(f'    <ScalarVariable {attrs} description={quoteattr(desc)}>')
-        t = f'<{typ}'
-        if unit:
-            t += f' unit="{unit}"'
-            if unit in DISPLAY:
-                t += f' displayUnit="{DISPLAY[unit]}"'
-        if caus == "parameter" and extra:
-            t += " " + extra
-        if start is not None:
-            t += f' start="{start}"'
-        w(f'      {t}/>')
-        w('    </ScalarVariable>')
-    w('  </ModelVariables>')
-    w('  <ModelStructure>')
-    w('    <Outputs>')
-    outs = [(i, v) for i, v in enumerate(V, start=1) if v[1] == "output"]
-    for i, v in outs:
-        deps = v[7] if isinstance(v[7], list) else []
-        w(f'      <Unknown index="{i}" dependencies="{" ".join(str(index[d]) for d in deps)}"/>')
-    w('    </Outputs>')
-    w('    <InitialUnknowns>')
-    for i, v in outs:
-        # Initial values depend on the parameters (and dof_mode); only the pass-throughs have a
-        # dependency set that is exactly known. No attribute = depends on all knowns.
-        if v[0].startswith("control."):
-            w(f'      <Unknown index="{i}" dependencies="{index[v[7][0]]}"/>')
-        else:
-            w(f'      <Unknown index="{i}"/>')
-    w('    </InitialUnknowns>')
-    w('  </ModelStructure>')
-    w('</fmiModelDescription>')
-    with open(path, "w") as f:
-        f.write("\n".join(L) + "\n")
+    INDEX = VARS.index()
+    write(path, VARS, header=HEADER,
+          units=UNITS, display=DISPLAY,
+          log_categories=(("logEvents", "initialization, parameter summary, requested ends"),
+                          ("logStatusWarning", "warnings (e.g. altitude outside the ISA range)"),
+                          ("logStatusDiscard", "steps discarded"), ("logStatusError", "errors, naming the variable or call"),
+                          ("logStatusFatal", "fatal errors"), ("logAll", "everything")),
+          default_experiment='startTime="0" stopTime="10" stepSize="0.01"',
+          index_comments=True, quote_start=False,
+          output_dependencies=lambda i, v: " ".join(str(INDEX[d]) for d in v[7]) if isinstance(v[7], list) else "",
+          # Initial values depend on the parameters (and dof_mode); only the pass-throughs have a
+          # dependency set that is exactly known. No attribute = depends on all knowns.
+          initial_dependencies=lambda i, v: str(INDEX[v[7][0]]) if v[0].startswith("control.") else None)
 
 
 if __name__ == "__main__":

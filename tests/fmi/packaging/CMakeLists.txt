@@ -21,3 +21,11 @@ if(TARGET flexflight)
     add_test(NAME fmu_check_${f} COMMAND flexflight check ${dir}/${f}.fmu)
   endforeach()
 endif()
+
+# The committed modelDescriptions are what their authoring scripts write (the XML is the source
+# of truth the build reads; the scripts, sharing fmi2/tools/model_description.py, must not drift).
+foreach(f aero flight)
+  add_test(NAME model_description_authored_${f}
+           COMMAND sh -c "${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fmu_${f}/tools/write_${f}_xml.py ${f}.xml && ${CMAKE_COMMAND} -E compare_files ${f}.xml ${PROJECT_SOURCE_DIR}/modelDescriptions/${f}.xml"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
