@@ -11,6 +11,11 @@ add_library(flexflight_aero_core STATIC
   src/boundary.cpp
   src/solver.cpp
   src/lusgs.cpp
+  src/block_matrix.cpp
+  src/block_ilu.cpp
+  src/fgmres.cpp
+  src/jacobian.cpp
+  src/block_implicit.cpp
   src/time_integration.cpp
   src/loads.cpp
   src/output.cpp

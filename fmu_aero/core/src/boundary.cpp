@@ -18,6 +18,25 @@ BoundaryKind boundaryKindFromName(const std::string& n) {
                            "' is unknown; use farfield, wall, symmetry, supersonic_inflow or supersonic_outflow");
 }
 
+void BoundaryCondition::jacobian(const double* W, const double* S, double vg, const BoundaryContext& c,
+                                 double* J) const {
+  const IdealGas& gas = c.gas;
+  double U[kNVar], F0[kNVar], lam;
+  gas.conservative(W, U);
+  weakFlux(W, S, vg, c, F0, lam);
+  // Step per variable relative to its scale: momentum by rho c (it may be zero), energy by rho E.
+  const double scale[kNVar] = {U[0], std::sqrt(U[0] * U[4]), std::sqrt(U[0] * U[4]), std::sqrt(U[0] * U[4]), U[4]};
+  for (int k = 0; k < kNVar; ++k) {
+    const double h = 1e-7 * (std::fabs(U[k]) + scale[k]);
+    double Up[kNVar], Wp[kNVar], F1[kNVar];
+    for (int q = 0; q < kNVar; ++q) Up[q] = U[q];
+    Up[k] += h;
+    gas.primitive(Up, Wp);
+    weakFlux(Wp, S, vg, c, F1, lam);
+    for (int r = 0; r < kNVar; ++r) J[kNVar * r + k] = (F1[r] - F0[r]) / h;
+  }
+}
+
 namespace {
 
 inline double spectralRadius(const double* W, const double* S, double vg, const IdealGas& gas, double& A, double& c,
@@ -44,6 +63,15 @@ class SlipWall final : public BoundaryCondition {
     F[3] = W[4] * S[2];
     F[4] = W[4] * vg;
   }
+  // Only the pressure acts: rows S dp/dU and vg dp/dU.
+  void jacobian(const double* W, const double* S, double vg, const BoundaryContext& c, double* J) const override {
+    const double g1 = c.gas.gamma - 1;
+    const double dp[kNVar] = {0.5 * g1 * (W[1] * W[1] + W[2] * W[2] + W[3] * W[3]), -g1 * W[1], -g1 * W[2], -g1 * W[3],
+                              g1};
+    const double row[kNVar] = {0, S[0], S[1], S[2], vg};
+    for (int r = 0; r < kNVar; ++r)
+      for (int k = 0; k < kNVar; ++k) J[kNVar * r + k] = row[r] * dp[k];
+  }
 
  private:
   BoundaryKind kind_;
@@ -58,6 +86,9 @@ class SupersonicInflow final : public BoundaryCondition {
     lambda = spectralRadius(W, S, vg, c.gas, A, ci, Vn);
     physicalFlux(c.W_inf, S, vg, c.gas, F);
   }
+  void jacobian(const double*, const double*, double, const BoundaryContext&, double* J) const override {
+    for (int k = 0; k < kNVar * kNVar; ++k) J[k] = 0;  // the flux does not depend on the interior
+  }
 };
 
 class SupersonicOutflow final : public BoundaryCondition {
@@ -68,6 +99,9 @@ class SupersonicOutflow final : public BoundaryCondition {
     double A, ci, Vn;
     lambda = spectralRadius(W, S, vg, c.gas, A, ci, Vn);
     physicalFlux(W, S, vg, c.gas, F);
+  }
+  void jacobian(const double* W, const double* S, double vg, const BoundaryContext& c, double* J) const override {
+    physicalFluxJacobian(W, S, vg, c.gas, J);
   }
 };
 

@@ -24,7 +24,7 @@ inline void fluxOfConservative(const double* U, const double* S, double vg, cons
 
 }  // namespace
 
-void LuSgs::solve(const ImplicitSystem& sys, const double* R, double* dU) {
+LinearSolveResult LuSgs::solve(const ImplicitSystem& sys, const double* R, double* dU) {
   const DualMesh& d = sys.dual;
   const int nl = d.nLevels();
   const IdealGas& gas = sys.gas;
@@ -74,7 +74,7 @@ void LuSgs::solve(const ImplicitSystem& sys, const double* R, double* dU) {
         for (int k = 0; k < kNVar; ++k) dU[kNVar * i + k] -= acc[k] / D;
       }
     }
-    return;
+    return {};
   }
 #pragma omp parallel num_threads(sys.threads)
   {
@@ -97,6 +97,7 @@ void LuSgs::solve(const ImplicitSystem& sys, const double* R, double* dU) {
       }
     }
   }
+  return {};
 }
 
 }  // namespace flexflight::aero

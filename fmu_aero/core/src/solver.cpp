@@ -29,6 +29,16 @@ void checkOptions(const SolverOptions& opt) {
   if (!(opt.gamma > 1)) throw ConfigurationError("gamma must be > 1, not " + std::to_string(opt.gamma));
   if (!(opt.cfl > 0) || !(opt.cfl_max > 0) || !(opt.cfl_inner > 0))
     throw ConfigurationError("cfl, cfl_max and cfl_inner must be positive");
+  if (opt.linear_solver == LinearSolverKind::BlockImplicit) {
+    if (!(opt.krylov_tolerance > 0 && opt.krylov_tolerance < 1))
+      throw ConfigurationError("krylov_tolerance must be in (0, 1), not " + std::to_string(opt.krylov_tolerance));
+    if (opt.krylov_max_iter < 1 || opt.krylov_restart < 1)
+      throw ConfigurationError("krylov_max_iter and krylov_restart must be >= 1");
+    if (!(opt.cfl_cut > 0 && opt.cfl_cut < 1))
+      throw ConfigurationError("cfl_cut must be in (0, 1), not " + std::to_string(opt.cfl_cut));
+    if (!(opt.cfl_min > 0) || !(opt.cfl_inner_max >= opt.cfl_inner))
+      throw ConfigurationError("cfl_min must be positive and cfl_inner_max >= cfl_inner");
+  }
 }
 
 DualOptions dualOptions(const SolverOptions& opt) {
@@ -78,7 +88,15 @@ void Solver::applyOptions() {
   rec_.configure(ro, geom_.nNodes());
   edge_terms_.clear();
   edge_terms_.push_back(std::make_unique<ConvectiveTerm>(opt_.flux));
-  linear_ = std::make_unique<LuSgs>(opt_.omega, opt_.sweep_parallel, opt_.sweep_blocks);
+  if (opt_.linear_solver == LinearSolverKind::BlockImplicit) {
+    KrylovOptions ko;
+    ko.tolerance = opt_.krylov_tolerance;
+    ko.max_iterations = opt_.krylov_max_iter;
+    ko.restart = opt_.krylov_restart;
+    linear_ = std::make_unique<BlockImplicit>(ko);
+  } else {
+    linear_ = std::make_unique<LuSgs>(opt_.omega, opt_.sweep_parallel, opt_.sweep_blocks);
+  }
   fpar_.entropy_fix = opt_.entropy_fix;
   fpar_.M_cutoff = opt_.ausm_mach_cutoff;
 }
@@ -100,8 +118,19 @@ void Solver::setFreeStream(const FreeStream& inf) {
   for (int k = 0; k < kNVar; ++k) W_ref_[k] = ref[k];
 }
 
+ImplicitSystem Solver::implicitSystem(double cfl, double c_volume) const {
+  ImplicitSystem sys{geom_.dual(), gas_, U_.data(), lam_edge_.data(), lam_node_.data(), cfl, c_volume, opt_.threads};
+  sys.W = W_.data();
+  sys.flux = &fpar_;
+  sys.bc = bc_view_.data();
+  sys.W_inf = W_inf_;
+  return sys;
+}
+
 void Solver::setBoundary(const std::string& marker, BoundaryKind kind) {
   bc_[geom_.mesh().marker(marker)] = makeBoundaryCondition(kind);
+  bc_view_.resize(bc_.size());
+  for (std::size_t m = 0; m < bc_.size(); ++m) bc_view_[m] = bc_[m].get();
   any_strong_ = false;
   for (const auto& b : bc_) any_strong_ = any_strong_ || (b && b->hasStrongRows());
 }

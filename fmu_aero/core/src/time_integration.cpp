@@ -2,6 +2,7 @@
 // BDF2 for unsteady ones (the linear solver behind LinearSolver, the grid motion in Geometry);
 // the state update with its positivity check; save/restore of the time state.
 #include <cmath>
+#include <cstdio>
 
 #include "flexflight/aero/solver.hpp"
 #include "flexflight/errors.hpp"
@@ -23,6 +24,37 @@ struct BdfWeights {
   }
 };
 
+// The adaptive CFL of the block-implicit solver: geometric growth while the residual falls, a
+// cut when it rises by more than 10 % or when the linear solve stops short of its tolerance
+// (said in the log: the update was applied, but the CFL outran what the Krylov solver resolves).
+struct CflRamp {
+  double cfl, cap, growth, cut, floor;
+  double prev = -1;
+  // After an update that gave the residual res through the linear solve lin.
+  void update(double res, const LinearSolveResult& lin, const std::string& where,
+              const std::function<void(const std::string&)>& log) {
+    const double old = cfl;
+    if (!lin.converged) {
+      cfl = std::max(floor, cut * cfl);
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "%s: the linear solve did not converge (residual ratio %.3g after %d FGMRES iterations); "
+                    "CFL reduced from %.4g to %.4g",
+                    where.c_str(), lin.residual_ratio, lin.iterations, old, cfl);
+      log(buf);
+    } else if (prev >= 0 && res > 1.1 * prev) {
+      cfl = std::max(floor, cut * cfl);
+    } else if (prev < 0 || res < prev) {
+      cfl = std::min(cap, growth * cfl);
+    }
+    prev = res;
+  }
+};
+
+void defaultLog(const std::string& m) {
+  std::fprintf(stderr, "aero: %s\n", m.c_str());
+}
+
 }  // namespace
 
 int Solver::applyUpdate() {
@@ -43,7 +75,11 @@ int Solver::applyUpdate() {
 Solver::SteadyResult Solver::solveSteady(int max_iter, double orders,
                                          const std::function<void(const IterationRecord&)>& monitor) {
   SteadyResult out;
+  const bool adaptive = opt_.linear_solver == LinearSolverKind::BlockImplicit;
+  const auto& log = log_ ? log_ : defaultLog;
   double cfl = opt_.cfl, cap = opt_.cfl_max;
+  CflRamp ramp{opt_.cfl, opt_.cfl_max, opt_.cfl_growth, opt_.cfl_cut, opt_.cfl_min};
+  LinearSolveResult lin;
   for (int it = 0; it <= max_iter; ++it) {
     computeResidual(U_.data(), R_.data());
     out.norms = residualNorms(R_);
@@ -52,23 +88,36 @@ Solver::SteadyResult Solver::solveSteady(int max_iter, double orders,
       throw StepFailure("steady solve, iteration " + std::to_string(it) + ": " + nonFiniteResidual(R_) +
                         " (a non-physical state there means the CFL is too large: cfl=" + std::to_string(cfl) + ")");
     if (it == 0) out.residual0 = res;
+    if (adaptive && it > 0) {
+      ramp.update(res, lin, "steady iteration " + std::to_string(it), log);
+      cfl = ramp.cfl;
+    }
     out.residual = res;
     out.iterations = it;
-    if (monitor) monitor({it, time_, res, cfl, out.norms.rms});
+    if (monitor) monitor({it, time_, res, cfl, out.norms.rms, lin.iterations});
     if (res <= out.residual0 * std::pow(10.0, -orders) || res == 0) {
       out.converged = true;
       break;
     }
     if (it == max_iter) break;
-    linear_->solve({geom_.dual(), gas_, U_.data(), lam_edge_.data(), lam_node_.data(), cfl, 0.0, opt_.threads},
-                   R_.data(), dU_.data());
+    lin = linear_->solve(implicitSystem(cfl, 0.0), R_.data(), dU_.data());
+    out.linear_iterations += lin.iterations;
     if (applyUpdate() >= 0) {
       // Non-physical update: retry from the same state with a smaller CFL and lower ceiling.
       cap = std::max(0.5, 0.5 * cfl);
       cfl = std::max(0.5, 0.25 * cfl);
+      ramp.cap = std::max(opt_.cfl_min, 0.5 * ramp.cfl);
+      ramp.cfl = std::max(opt_.cfl_min, 0.25 * ramp.cfl);
+      ramp.prev = -1;
+      if (adaptive) {
+        cfl = ramp.cfl;
+        lin = {};
+        log("steady iteration " + std::to_string(it) +
+            ": the update gave a negative density or pressure; CFL reduced to " + std::to_string(cfl));
+      }
       continue;
     }
-    cfl = std::min(cap, cfl * opt_.cfl_growth);
+    if (!adaptive) cfl = std::min(cap, cfl * opt_.cfl_growth);
   }
   return out;
 }
@@ -105,6 +154,10 @@ Solver::StepResult Solver::step(double dt, int max_inner, double orders) {
   const std::vector<double>& Vnm1 = geom_.volumeNm1();
   StepResult out;
   double cfl = opt_.cfl_inner;
+  const bool adaptive = opt_.linear_solver == LinearSolverKind::BlockImplicit;
+  const auto& log = log_ ? log_ : defaultLog;
+  CflRamp ramp{opt_.cfl_inner, opt_.cfl_inner_max, opt_.cfl_growth, opt_.cfl_cut, opt_.cfl_min};
+  LinearSolveResult lin;
   bool converged = false;
   for (int k = 0; k <= max_inner; ++k) {
     computeResidual(U_.data(), R_.data());
@@ -121,16 +174,23 @@ Solver::StepResult Solver::step(double dt, int max_inner, double orders) {
                " (a non-physical state there means dt or cfl_inner is too large)",
            -1);
     if (k == 0) out.residual0 = res;
+    if (adaptive && k > 0) {
+      ramp.update(res, lin, "step " + std::to_string(n_steps_) + ", inner iteration " + std::to_string(k), log);
+      cfl = ramp.cfl;
+    }
     out.residual = res;
     out.inner = k;
     converged = res <= out.residual0 * std::pow(10.0, -orders) || res == 0;
     if (converged || k == max_inner) break;
-    linear_->solve({geom_.dual(), gas_, U_.data(), lam_edge_.data(), lam_node_.data(), cfl, b.c0 / dt, opt_.threads},
-                   Rt_.data(), dU_.data());
+    lin = linear_->solve(implicitSystem(cfl, b.c0 / dt), Rt_.data(), dU_.data());
+    out.linear_iterations += lin.iterations;
     const int bad = applyUpdate();
     if (bad >= 0) {
       if (cfl <= 0.5) fail("negative density or pressure that no CFL reduction avoids", bad);
       cfl = std::max(0.5, 0.5 * cfl);
+      ramp.cfl = cfl;
+      ramp.prev = -1;
+      lin = {};
     }
   }
   if (!converged && opt_.fail_unconverged) {

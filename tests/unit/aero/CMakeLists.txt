@@ -77,7 +77,8 @@ add_custom_target(aero_test_meshes DEPENDS ${aero_meshes})
 add_executable(aero_unit_tests
   test_mesh.cpp
   test_dual.cpp
-  test_flux.cpp)
+  test_flux.cpp
+  test_block_solver.cpp)
 add_executable(aero_flow_tests
   test_wedge.cpp
   test_unsteady.cpp

@@ -31,6 +31,11 @@ class BoundaryCondition {
                         double& lambda) const = 0;
   /// Contribution of the vertex to the node's implicit diagonal (sum of spectral radii).
   virtual double implicitDiagonal(double lambda) const { return lambda; }
+  /// Jacobian dPhi_b/dU of the weak flux on the interior conservative state (kNVar x kNVar,
+  /// row-major), the block the vertex adds to its node's diagonal in the block-implicit solver.
+  /// Default: one-sided differences of weakFlux (exact enough for a preconditioner; a condition
+  /// with a closed form overrides it).
+  virtual void jacobian(const double* W, const double* S, double vg, const BoundaryContext& c, double* J) const;
   /// Whether the condition replaces equations of its nodes (Dirichlet rows), and how: the
   /// residual row R_row (kNVar values) is overwritten.
   virtual bool hasStrongRows() const { return false; }

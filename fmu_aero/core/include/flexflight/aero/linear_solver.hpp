@@ -1,11 +1,17 @@
 #pragma once
 // The linear solver of a pseudo-time iteration, apart from the drivers that call it:
-// approximately solve (V/dtau + c_V V + dR/dU) dU = -R. LU-SGS today; a block-implicit solver
-// plugs in behind the same interface.
+// approximately solve (V/dtau + c_V V + dR/dU) dU = -R: matrix-free LU-SGS, or the block-implicit
+// solver (first-order Jacobian blocks, ILU(0)-preconditioned FGMRES).
+#include <memory>
 #include <vector>
 
+#include "flexflight/aero/block_ilu.hpp"
+#include "flexflight/aero/block_matrix.hpp"
+#include "flexflight/aero/boundary.hpp"
 #include "flexflight/aero/dual_mesh.hpp"
+#include "flexflight/aero/flux.hpp"
 #include "flexflight/aero/gas.hpp"
+#include "flexflight/aero/krylov.hpp"
 
 namespace flexflight::aero {
 
@@ -25,13 +31,26 @@ struct ImplicitSystem {
   double cfl;              ///< pseudo-time step dtau_i = cfl V_i / lam_node_i
   double c_volume;         ///< extra diagonal per unit volume (BDF weight c0/dt in dual time)
   int threads;
+  // What the block-implicit solver reads besides (LU-SGS needs none of it):
+  const double* W = nullptr;                     ///< primitives of U, kNVar per node
+  const FluxParams* flux = nullptr;              ///< gas, entropy fix of the Roe Jacobian
+  const BoundaryCondition* const* bc = nullptr;  ///< condition of each marker
+  const double* W_inf = nullptr;                 ///< free stream (far-field Jacobian)
+};
+
+struct LinearSolveResult {
+  int iterations = 0;         ///< Krylov iterations (0: LU-SGS, one symmetric sweep)
+  double residual_ratio = 0;  ///< |b - A dU| / |b| of the linear system (0: not measured)
+  bool converged = true;      ///< false: the Krylov solver stopped short of its tolerance
 };
 
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
   /// dU (kNVar per node) from the right-hand side -R.
-  virtual void solve(const ImplicitSystem& sys, const double* R, double* dU) = 0;
+  virtual LinearSolveResult solve(const ImplicitSystem& sys, const double* R, double* dU) = 0;
+  /// Bytes the solver holds between calls (matrices, factors, Krylov workspace).
+  virtual std::size_t bytes() const { return 0; }
 };
 
 /// Matrix-free LU-SGS, Jameson-Yoon form with the spectral-radius diagonal
@@ -39,12 +58,35 @@ class LinearSolver {
 class LuSgs final : public LinearSolver {
  public:
   LuSgs(double omega, SweepParallel parallel, int blocks) : omega_(omega), parallel_(parallel), blocks_(blocks) {}
-  void solve(const ImplicitSystem& sys, const double* R, double* dU) override;
+  LinearSolveResult solve(const ImplicitSystem& sys, const double* R, double* dU) override;
 
  private:
   double omega_;
   SweepParallel parallel_;
   int blocks_;
+};
+
+/// Block-implicit solver: the first-order Jacobian (Roe with |A| frozen, kNVar x kNVar blocks
+/// per node and edge, the grid-velocity term and each boundary's block included) plus the
+/// diagonal V/dtau + c_V V, assembled in single precision on the node graph, factored by block
+/// ILU(0) and solved by restarted FGMRES to a relative tolerance (as SU2's default).
+class BlockImplicit final : public LinearSolver {
+ public:
+  explicit BlockImplicit(const KrylovOptions& krylov) : krylov_(krylov) {}
+  LinearSolveResult solve(const ImplicitSystem& sys, const double* R, double* dU) override;
+  std::size_t bytes() const override;
+  /// The matrix of the last solve (tests compare it with differences of the residual).
+  const BlockMatrix& matrix() const { return A_; }
+
+ private:
+  void setUp(const DualMesh& d);
+  KrylovOptions krylov_;
+  BlockPattern pattern_;
+  std::vector<int> pos_ij_, pos_ji_;  // block positions of (edge_i, edge_j) and (edge_j, edge_i)
+  BlockMatrix A_;
+  BlockIlu0 ilu_;
+  Fgmres fgmres_;
+  std::vector<double> b_;
 };
 
 }  // namespace flexflight::aero

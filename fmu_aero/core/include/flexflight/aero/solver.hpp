@@ -33,8 +33,8 @@ struct FreeStream {
   Vec3 V{0, 0, 0};
   double p = 1.0;
   /// From Mach number, flow angles (alpha about y in the x-z plane, beta sideslip) and p, T.
-  static FreeStream fromMach(double Mach, double alpha, double beta, double p, double T,
-                             double gamma = 1.4, double R_gas = 287.05);
+  static FreeStream fromMach(double Mach, double alpha, double beta, double p, double T, double gamma = 1.4,
+                             double R_gas = 287.05);
 };
 
 /// How the edge loops of the residual avoid write conflicts between threads (both give
@@ -44,20 +44,26 @@ enum class EdgeLoop {
   Gather,    ///< fluxes stored per edge, then gathered by each node (2 barriers, +40 B/edge)
 };
 
+/// Linear solver of the pseudo-time iterations.
+enum class LinearSolverKind {
+  LuSgs,          ///< matrix-free LU-SGS (spectral-radius diagonal), fixed CFL ramp
+  BlockImplicit,  ///< first-order Jacobian blocks, ILU(0)-preconditioned FGMRES, adaptive CFL
+};
+
 struct SolverOptions {
   double gamma = 1.4;
   FluxScheme flux = FluxScheme::Roe;
   double entropy_fix = 0.1;
   double ausm_mach_cutoff = 0.1;  ///< lower bound of AUSM+-up's reference Mach number (M_inf = 0 at rest)
-  int order = 2;              ///< 1: first order; 2: MUSCL with least-squares gradients
-  bool limiter = true;        ///< Venkatakrishnan limiter (second order only)
+  int order = 2;                  ///< 1: first order; 2: MUSCL with least-squares gradients
+  bool limiter = true;            ///< Venkatakrishnan limiter (second order only)
   double venkat_K = 5.0;
-  double ref_length = 1.0;    ///< length scale of the limiter threshold eps^2 = (K h / L)^3 [m]
-  double cfl = 5.0;           ///< steady: initial CFL, ramped geometrically to cfl_max
+  double ref_length = 1.0;  ///< length scale of the limiter threshold eps^2 = (K h / L)^3 [m]
+  double cfl = 5.0;         ///< steady: initial CFL, ramped geometrically to cfl_max
   double cfl_max = 200.0;
   double cfl_growth = 1.15;
-  double cfl_inner = 100.0;   ///< pseudo-time CFL of the dual-time inner iterations
-  double omega = 1.5;         ///< LU-SGS spectral-radius over-relaxation (1..2)
+  double cfl_inner = 100.0;  ///< pseudo-time CFL of the dual-time inner iterations
+  double omega = 1.5;        ///< LU-SGS spectral-radius over-relaxation (1..2)
   int threads = 1;
   int edge_group_size = 64;
   SweepOrdering sweep = SweepOrdering::FrontColouring;  ///< LU-SGS level formation
@@ -66,6 +72,17 @@ struct SolverOptions {
   int sweep_blocks = 16;  ///< number of blocks of SweepParallel::Blocks (fixed, not the thread count)
   /// step(): a step whose inner iterations end without the asked decades throws StepFailure.
   bool fail_unconverged = false;
+  LinearSolverKind linear_solver = LinearSolverKind::LuSgs;
+  // Block-implicit solver (linear_solver = BlockImplicit):
+  double krylov_tolerance = 0.05;  ///< relative residual of each FGMRES solve
+  int krylov_max_iter = 40;        ///< FGMRES iterations per solve (all restarts)
+  int krylov_restart = 20;         ///< Krylov vectors per cycle (memory: 2 restart + 2 vectors)
+  /// Adaptive CFL: x cfl_growth while the residual falls, x cfl_cut when it rises by more than
+  /// 10 % or a linear solve stops short of krylov_tolerance; within [cfl_min, cfl_max] (steady)
+  /// and [cfl_min, cfl_inner_max] (dual-time inner iterations, from cfl_inner).
+  double cfl_cut = 0.5;
+  double cfl_min = 0.5;
+  double cfl_inner_max = 1e4;
 };
 
 /// Norms of a residual vector (kNVar per node, per control volume).
@@ -86,13 +103,14 @@ struct IterationRecord {
   double residual = 0;  ///< ResidualNorms::max [1/s]
   double cfl = 0;
   std::array<double, kNVar> residuals{};  ///< ResidualNorms::rms, every equation
+  int linear_iterations = 0;              ///< Krylov iterations of the update that led here
 };
 
 struct Loads {
-  Vec3 force{0, 0, 0};   ///< integrated pressure force on the body [N]
-  Vec3 moment{0, 0, 0};  ///< about the reference point [N m]
-  std::vector<int> nodes;            ///< surface nodes (solver numbering)
-  std::vector<Vec3> node_force;      ///< (p - p_ref) times the node's outward area vector [N]
+  Vec3 force{0, 0, 0};           ///< integrated pressure force on the body [N]
+  Vec3 moment{0, 0, 0};          ///< about the reference point [N m]
+  std::vector<int> nodes;        ///< surface nodes (solver numbering)
+  std::vector<Vec3> node_force;  ///< (p - p_ref) times the node's outward area vector [N]
 };
 
 class Solver {
@@ -120,6 +138,7 @@ class Solver {
     double residual0 = 0, residual = 0;  ///< ResidualNorms::max, first and last
     ResidualNorms norms;                 ///< every equation, last iteration
     bool converged = false;
+    int linear_iterations = 0;  ///< Krylov iterations in all (block-implicit solver)
   };
   /// Local pseudo-time stepping with LU-SGS and CFL ramping until the residual
   /// (ResidualNorms::max) falls by `orders` decades or max_iter iterations.
@@ -132,6 +151,7 @@ class Solver {
     int inner = 0;
     double residual0 = 0, residual = 0;  ///< ResidualNorms::max of the unsteady residual
     ResidualNorms norms;                 ///< every equation, last inner iteration
+    int linear_iterations = 0;           ///< Krylov iterations in all (block-implicit solver)
   };
   /// One physical step of dual time stepping (BDF1 on the first step, variable-step BDF2
   /// afterwards) to the grid set by setNextPositions/setNextRigidTransform (or the grid of
@@ -165,6 +185,11 @@ class Solver {
 
   Loads loads(const std::vector<std::string>& markers, const Vec3& ref_point, double p_ref) const;
 
+  /// Where the solver's messages go (CFL cuts of the adaptive ramp); default: stderr.
+  void setLog(std::function<void(const std::string&)> log) { log_ = std::move(log); }
+  /// Bytes the linear solver holds (block matrix, ILU factors, Krylov vectors).
+  std::size_t linearSolverBytes() const { return linear_->bytes(); }
+
   /// Everything that evolves in time (for FMU state get/set and implicit-coupling rollback):
   /// U at three levels, the geometry's positions, volumes, swept volumes and grid fluxes.
   struct TimeState {
@@ -194,6 +219,8 @@ class Solver {
 
  private:
   void applyOptions();
+  ImplicitSystem implicitSystem(double cfl, double c_volume) const;
+  std::vector<const BoundaryCondition*> bc_view_;
   void computePrimitives(const double* U);
   void computeResidual(const double* U, double* R);
   void assembleEdges(double* R);
@@ -225,6 +252,7 @@ class Solver {
   std::vector<double> source_;  // integrated volume source, kNVar per node (empty: none)
   double time_ = 0, dt_prev_ = 0;
   int n_steps_ = 0;
+  std::function<void(const std::string&)> log_;
 };
 
 }  // namespace flexflight::aero

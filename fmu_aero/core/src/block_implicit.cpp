@@ -1,0 +1,70 @@
+// The block-implicit linear solver: Jacobian assembly, block ILU(0), FGMRES.
+#include <algorithm>
+
+#include "flexflight/aero/jacobian.hpp"
+#include "flexflight/aero/linear_solver.hpp"
+
+namespace flexflight::aero {
+namespace {
+
+class MatrixOperator final : public LinearOperator {
+ public:
+  MatrixOperator(const BlockMatrix& A, int threads) : A_(A), threads_(threads) {}
+  void apply(const double* x, double* y) const override { A_.multiply(x, y, threads_); }
+
+ private:
+  const BlockMatrix& A_;
+  int threads_;
+};
+
+class IluOperator final : public LinearOperator {
+ public:
+  IluOperator(const BlockIlu0& M, int threads) : M_(M), threads_(threads) {}
+  void apply(const double* x, double* y) const override { M_.apply(x, y, threads_); }
+
+ private:
+  const BlockIlu0& M_;
+  int threads_;
+};
+
+}  // namespace
+
+void BlockImplicit::setUp(const DualMesh& d) {
+  pattern_ = BlockPattern::fromGraph(d.n_nodes, d.adj_ptr, d.adj_node);
+  edgeBlockPositions(d, pattern_, pos_ij_, pos_ji_);
+  A_ = BlockMatrix(&pattern_);
+}
+
+LinearSolveResult BlockImplicit::solve(const ImplicitSystem& sys, const double* R, double* dU) {
+  const DualMesh& d = sys.dual;
+  if (pattern_.n != d.n_nodes || A_.values().empty()) setUp(d);
+  assembleJacobian(sys, pos_ij_, pos_ji_, A_);
+  const int n = kNVar * d.n_nodes;
+  LinearSolveResult out;
+  if (ilu_.factor(A_, d.level_ptr, sys.threads) >= 0) {  // singular pivot: no update
+    std::fill(dU, dU + n, 0.0);
+    out.converged = false;
+    out.residual_ratio = 1;
+    return out;
+  }
+  b_.resize(n);
+#pragma omp parallel for schedule(static) num_threads(sys.threads)
+  for (int k = 0; k < n; ++k) b_[k] = -R[k];
+  KrylovOptions ko = krylov_;
+  ko.threads = sys.threads;
+  const KrylovResult r =
+      fgmres_.solve(MatrixOperator(A_, sys.threads), IluOperator(ilu_, sys.threads), n, b_.data(), dU, ko);
+  out.iterations = r.iterations;
+  out.residual_ratio = r.residual_ratio;
+  out.converged = r.converged;
+  return out;
+}
+
+std::size_t BlockImplicit::bytes() const {
+  return A_.bytes() + ilu_.bytes() + fgmres_.bytes() + b_.capacity() * sizeof(double) +
+         (pattern_.row_ptr.capacity() + pattern_.col.capacity() + pattern_.diag.capacity() + pos_ij_.capacity() +
+          pos_ji_.capacity()) *
+             sizeof(int);
+}
+
+}  // namespace flexflight::aero
