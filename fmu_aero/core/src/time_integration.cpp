@@ -103,13 +103,13 @@ Solver::SteadyResult Solver::solveSteady(int max_iter, double orders,
     lin = linear_->solve(implicitSystem(cfl, 0.0), R_.data(), dU_.data());
     out.linear_iterations += lin.iterations;
     if (applyUpdate() >= 0) {
-      // Non-physical update: retry from the same state with a smaller CFL and lower ceiling.
+      // Non-physical update: retry from the same state with a smaller CFL (LU-SGS: and a lower
+      // ceiling; the adaptive ramp keeps its ceiling and grows again from there).
       cap = std::max(0.5, 0.5 * cfl);
       cfl = std::max(0.5, 0.25 * cfl);
-      ramp.cap = std::max(opt_.cfl_min, 0.5 * ramp.cfl);
-      ramp.cfl = std::max(opt_.cfl_min, 0.25 * ramp.cfl);
-      ramp.prev = -1;
       if (adaptive) {
+        ramp.cfl = std::max(opt_.cfl_min, 0.25 * ramp.cfl);
+        ramp.prev = -1;
         cfl = ramp.cfl;
         lin = {};
         log("steady iteration " + std::to_string(it) +

@@ -45,6 +45,8 @@ aero_mesh(tube_200 tube.geo -setnumber N 200)
 aero_mesh(plate plate.geo)
 aero_mesh(plate_coarse plate.geo -setnumber h 0.1)
 aero_mesh(blayer blayer.geo)
+# AGARD 445.6 wing (block-implicit solver, test_implicit.cpp): coarse for CI.
+aero_mesh(agard445 agard445.geo -setnumber hb 0.02 -setnumber hf 0.4 BINARY)
 # Manufactured-solution grid sequences (test_mms.cpp): unit cube, tetrahedra and mixed cells.
 foreach(N 8 16 32)
   aero_mesh(mms_tet_${N} cube.geo -setnumber N ${N} -setnumber cells 0 BINARY)
@@ -59,6 +61,7 @@ aero_mesh(mms_mixed_1 mixed.geo -setnumber h 0.125)
 aero_mesh(mms_mixed_2 mixed.geo -setnumber h 0.1)
 aero_mesh(mms_mixed_3 mixed.geo -setnumber h 0.0833333333)
 aero_mesh(mms_mixed_4 mixed.geo -setnumber h 0.0625)
+option(FLEXFLIGHT_AERO_IMPLICIT_LONG "opt-in: the AGARD wing converged by LU-SGS too (minutes)" OFF)
 option(FLEXFLIGHT_AERO_MMS_FINE "opt-in finer manufactured-solution sequences (minutes)" OFF)
 if(FLEXFLIGHT_AERO_MMS_FINE)
   foreach(N 24 48)
@@ -87,6 +90,9 @@ add_executable(aero_flow_tests
   test_mms.cpp)
 add_executable(aero_ale_tests
   test_ale.cpp)
+# The block-implicit solver on flows (issue 11).
+add_executable(aero_implicit_tests
+  test_implicit.cpp)
 # Mesh deformation, control surfaces, mesh quality, spline transfer (issue 9).
 add_executable(aero_motion_tests
   test_deformation.cpp
@@ -95,11 +101,12 @@ add_executable(aero_motion_tests
 # core); label validation.
 add_executable(aero_pitching_tests
   test_pitching.cpp)
-foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_motion_tests aero_pitching_tests)
+foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_implicit_tests aero_motion_tests aero_pitching_tests)
   add_dependencies(${t} aero_test_meshes)
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}"
-                             $<$<BOOL:${FLEXFLIGHT_AERO_MMS_FINE}>:AERO_MMS_FINE>)
+                             $<$<BOOL:${FLEXFLIGHT_AERO_MMS_FINE}>:AERO_MMS_FINE>
+                             $<$<BOOL:${FLEXFLIGHT_AERO_IMPLICIT_LONG}>:AERO_IMPLICIT_LONG>)
   if(t STREQUAL aero_pitching_tests)
     gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "aero;validation")
   else()

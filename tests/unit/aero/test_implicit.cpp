@@ -1,0 +1,297 @@
+// The block-implicit solver (ILU(0)-preconditioned FGMRES on first-order Jacobian blocks) on
+// flows: subsonic bump and transonic AGARD 445.6 wing steady convergence (against LU-SGS's
+// solution), dual-time inner convergence at the flutter time step, the BDF2 order, an impulsive
+// start at M 0.96, an unconverged linear solve cutting the CFL, thread independence. A wrong
+// Jacobian only slows convergence, so the iteration counts are asserted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "flexflight/aero/solver.hpp"
+
+using namespace flexflight::aero;
+
+namespace {
+std::string meshPath(const std::string& name) {
+  return std::string(AERO_MESH_DIR) + "/" + name;
+}
+
+// The options every case below uses: nothing is tuned per case.
+SolverOptions implicitOptions(int threads = 1) {
+  SolverOptions opt;
+  opt.linear_solver = LinearSolverKind::BlockImplicit;
+  opt.cfl = 10;
+  opt.cfl_max = 1e5;
+  opt.cfl_growth = 1.5;
+  opt.threads = threads;
+  return opt;
+}
+
+Solver bump(const SolverOptions& base) {
+  SolverOptions opt = base;
+  opt.limiter = false;  // smooth flow
+  FreeStream inf;
+  inf.rho = 1;
+  inf.p = 1 / 1.4;
+  inf.V = {0.5, 0, 0};
+  Solver s(readGmsh(meshPath("bump_1.msh")), opt, inf);
+  for (const char* b : {"inlet", "outlet", "top"}) s.setBoundary(b, BoundaryKind::FarField);
+  s.setBoundary("wall", BoundaryKind::SlipWall);
+  s.setBoundary("symmetry", BoundaryKind::Symmetry);
+  return s;
+}
+
+// AGARD 445.6 wing, sea-level air.
+Solver agard(const SolverOptions& base, double M, double alpha_deg) {
+  const FreeStream inf = FreeStream::fromMach(M, alpha_deg * M_PI / 180, 0, 1e5, 288.15);
+  SolverOptions opt = base;
+  opt.ref_length = 0.558698;  // root chord
+  Solver s(readGmsh(meshPath("agard445.msh")), opt, inf);
+  s.setBoundary("farfield", BoundaryKind::FarField);
+  s.setBoundary("symmetry", BoundaryKind::Symmetry);
+  s.setBoundary("wing", BoundaryKind::SlipWall);
+  return s;
+}
+
+// Largest state difference in free-stream units (rho, rho c, rho c^2).
+double stateDifference(const Solver& a, const Solver& b) {
+  const FreeStream& f = a.freeStream();
+  const double c = a.gas().soundSpeed(f.rho, f.p);
+  const double ref[5] = {f.rho, f.rho * c, f.rho * c, f.rho * c, f.rho * c * c};
+  double m = 0;
+  for (std::size_t k = 0; k < a.state().size(); ++k)
+    m = std::max(m, std::fabs(a.state()[k] - b.state()[k]) / ref[k % 5]);
+  return m;
+}
+
+double maxMach(const Solver& s) {
+  double m = 0;
+  for (int i = 0; i < s.dual().n_nodes; ++i) {
+    double W[5];
+    s.primitive(i, W);
+    m = std::max(m, std::sqrt(W[1] * W[1] + W[2] * W[2] + W[3] * W[3]) / s.gas().soundSpeed(W[0], W[4]));
+  }
+  return m;
+}
+
+// Steady solve to `orders` decades; returns the iteration at which 8 decades were reached.
+int solveCounting(Solver& s, int max_iter, double orders, Solver::SteadyResult* out = nullptr) {
+  int it8 = -1;
+  double r0 = 0;
+  const auto r = s.solveSteady(max_iter, orders, [&](const IterationRecord& it) {
+    if (it.iteration == 0) r0 = it.residual;
+    if (it8 < 0 && it.residual <= 1e-8 * r0) it8 = it.iteration;
+    if (std::getenv("AERO_TRACE") && it.iteration % 10 == 0)
+      std::printf("%4d %.3e cfl %.3g lin %d\n", it.iteration, it.residual, it.cfl, it.linear_iterations);
+  });
+  if (out) *out = r;
+  return it8;
+}
+}  // namespace
+
+TEST(AeroImplicit, SubsonicBumpConvergesEightDecadesToTheLuSgsSolution) {
+  Solver s = bump(implicitOptions());
+  Solver::SteadyResult r;
+  const int it8 = solveCounting(s, 400, 10, &r);
+  std::printf("implicit bump M 0.5: 8 decades in %d iterations, 10 in %d (%d FGMRES iterations)\n", it8, r.iterations,
+              r.linear_iterations);
+  ASSERT_TRUE(r.converged);
+  EXPECT_GT(it8, 0);
+  EXPECT_LE(it8, 250);  // measured 185 (LU-SGS: about 1300)
+  SolverOptions lu;
+  lu.cfl = 10;
+  lu.cfl_max = 1e3;
+  lu.cfl_growth = 1.2;
+  Solver l = bump(lu);
+  Solver::SteadyResult rl;
+  const int lu8 = solveCounting(l, 3000, 10, &rl);
+  std::printf("LU-SGS bump M 0.5: 8 decades in %d iterations, 10 in %d\n", lu8, rl.iterations);
+  ASSERT_TRUE(rl.converged);
+  const double d = stateDifference(s, l);
+  std::printf("bump: implicit - LU-SGS converged states: %.3e\n", d);
+  EXPECT_LT(d, 1e-8);
+  EXPECT_GT(lu8, 4 * it8);
+}
+
+TEST(AeroImplicit, TransonicAgardWingConvergesEightDecades) {
+  // M 0.96, alpha 1 deg, limited second order; 5k nodes (coarse, for CI).
+  Solver s = agard(implicitOptions(), 0.96, 1.0);
+  Solver::SteadyResult r;
+  const int it8 = solveCounting(s, 300, 8, &r);
+  const double M_max = maxMach(s);
+  std::printf("implicit AGARD 445.6 M 0.96: %d nodes, 8 decades in %d iterations (%d FGMRES), max Mach %.3f\n",
+              s.dual().n_nodes, it8, r.linear_iterations, M_max);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(it8, 80);     // measured 38
+  EXPECT_GT(M_max, 1.0);  // transonic: a supersonic pocket on the wing
+}
+
+#ifdef AERO_IMPLICIT_LONG
+TEST(AeroImplicitLong, TransonicAgardWingEqualsTheLuSgsSolution) {
+  Solver s = agard(implicitOptions(), 0.96, 1.0);
+  Solver::SteadyResult r;
+  solveCounting(s, 300, 10, &r);
+  ASSERT_TRUE(r.converged);
+  SolverOptions lu;
+  lu.ref_length = 0.558698;
+  Solver l = agard(lu, 0.96, 1.0);
+  Solver::SteadyResult rl;
+  const int lu8 = solveCounting(l, 20000, 10, &rl);
+  std::printf("LU-SGS AGARD 445.6 M 0.96: 8 decades in %d iterations, 10 in %d\n", lu8, rl.iterations);
+  ASSERT_TRUE(rl.converged);
+  const double d = stateDifference(s, l);
+  std::printf("AGARD: implicit - LU-SGS converged states: %.3e\n", d);
+  EXPECT_LT(d, 1e-8);
+}
+#endif
+
+TEST(AeroImplicit, ImpulsiveStartAtMach096Recovers) {
+  // Fluid at rest, far field at M 0.96: strong start-up waves; the same options as above.
+  SolverOptions opt = implicitOptions();
+  Solver s = agard(opt, 0.96, 1.0);
+  const FreeStream inf = s.freeStream();
+  s.initialize([&](const Vec3&, double* W) {
+    W[0] = inf.rho;
+    W[1] = W[2] = W[3] = 0;
+    W[4] = inf.p;
+  });
+  int cuts = 0;
+  s.setLog([&](const std::string&) { ++cuts; });
+  Solver::SteadyResult r;
+  const int it8 = solveCounting(s, 300, 8, &r);
+  std::printf("implicit impulsive start M 0.96: 8 decades in %d iterations, %d logged CFL cuts\n", it8, cuts);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(it8, 0);
+  EXPECT_LE(it8, 150);  // measured 83
+  EXPECT_GT(maxMach(s), 1.0);
+}
+
+TEST(AeroImplicit, UnconvergedLinearSolveCutsTheCflAndSaysSo) {
+  SolverOptions opt = implicitOptions();
+  opt.krylov_max_iter = 1;  // one FGMRES iteration cannot reach 1e-6
+  opt.krylov_tolerance = 1e-6;
+  Solver s = bump(opt);
+  std::vector<std::string> log;
+  s.setLog([&](const std::string& m) { log.push_back(m); });
+  std::vector<double> cfl;
+  s.solveSteady(6, 12, [&](const IterationRecord& it) { cfl.push_back(it.cfl); });
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log[0].find("linear solve did not converge"), std::string::npos) << log[0];
+  EXPECT_NE(log[0].find("CFL reduced from 10 to 5"), std::string::npos) << log[0];
+  ASSERT_GE(cfl.size(), 3u);
+  EXPECT_EQ(cfl[0], 10);
+  EXPECT_EQ(cfl[1], 5);
+  EXPECT_EQ(cfl[2], 2.5);
+}
+
+TEST(AeroImplicit, OneAndTwoThreadsGiveTheSameStateBitwise) {
+  // Every reduction is in a fixed order (edge blocks written once, column sums per node, ILU
+  // levels, chunked inner products): the iterates do not depend on the thread count.
+  Solver a = bump(implicitOptions(1)), b = bump(implicitOptions(2));
+  const auto ra = a.solveSteady(30, 12), rb = b.solveSteady(30, 12);
+  EXPECT_EQ(ra.linear_iterations, rb.linear_iterations);
+  ASSERT_EQ(a.state().size(), b.state().size());
+  for (std::size_t k = 0; k < a.state().size(); ++k) ASSERT_EQ(a.state()[k], b.state()[k]) << k;
+  // ... and in dual time on a moving grid.
+  a.startUnsteady();
+  b.startUnsteady();
+  for (int n = 1; n <= 2; ++n) {
+    const RigidTransform T = RigidTransform::about({0, 0, 0}, {0, 0, 1}, 0.002 * n);
+    a.setNextRigidTransform(T);
+    b.setNextRigidTransform(T);
+    a.step(0.05, 5, 12);
+    b.step(0.05, 5, 12);
+  }
+  for (std::size_t k = 0; k < a.state().size(); ++k) ASSERT_EQ(a.state()[k], b.state()[k]) << k;
+}
+
+namespace {
+// Dual time on the AGARD wing pitching rigidly about the quarter chord of the root (a stand-in
+// for the first torsion mode, 38.165 Hz, Yates), 0.5 deg, 200 steps per cycle, from the steady
+// solution. Returns the smallest decades reached by a step's inner iterations and the largest
+// inner-iteration count.
+struct DualTimeRun {
+  double min_decades = 1e9;
+  int max_inner = 0;
+};
+DualTimeRun pitchingWing(Solver& s, int steps, int max_inner, double orders) {
+  const double f = 38.165, dt = 1 / (200 * f), amp = 0.5 * M_PI / 180;
+  s.startUnsteady();
+  DualTimeRun out;
+  for (int n = 1; n <= steps; ++n) {
+    s.setNextRigidTransform(
+        RigidTransform::about({0.25 * 0.558698, 0, 0}, {0, 1, 0}, amp * std::sin(2 * M_PI * f * n * dt)));
+    const auto r = s.step(dt, max_inner, orders);
+    out.min_decades = std::min(out.min_decades, std::log10(r.residual0 / r.residual));
+    out.max_inner = std::max(out.max_inner, r.inner);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(AeroImplicit, DualTimeAtTheFlutterStepConvergesThreeDecadesInTenInnerIterations) {
+  Solver s = agard(implicitOptions(), 0.96, 0.0);
+  s.solveSteady(300, 8);
+  const DualTimeRun im = pitchingWing(s, 8, 10, 3);
+  SolverOptions lu;
+  lu.ref_length = 0.558698;
+  Solver l = agard(lu, 0.96, 0.0);
+  l.setState(s.state());
+  const DualTimeRun ls = pitchingWing(l, 8, 10, 3);
+  std::printf(
+      "dual time, AGARD M 0.96, dt = T/200: implicit >= %.2f decades in <= %d inner iterations; LU-SGS >= "
+      "%.2f decades in %d\n",
+      im.min_decades, im.max_inner, ls.min_decades, ls.max_inner);
+  EXPECT_GE(im.min_decades, 3.0);
+  EXPECT_LE(im.max_inner, 10);
+  EXPECT_LT(ls.min_decades, 3.0);  // what the implicit solver is for
+}
+
+namespace {
+// Acoustic pulse in a closed tube (as test_unsteady.cpp) with the block-implicit solver.
+std::vector<double> pulse(double dt, double T) {
+  SolverOptions opt = implicitOptions();
+  opt.limiter = false;
+  opt.cfl_inner = 1e3;
+  FreeStream inf;
+  inf.rho = 1;
+  inf.p = 1;
+  Solver s(readGmsh(meshPath("tube_50.msh")), opt, inf);
+  for (const char* b : {"left", "right", "sides"}) s.setBoundary(b, BoundaryKind::SlipWall);
+  s.initialize([](const Vec3& x, double* W) {
+    W[0] = 1 + 0.01 * std::exp(-std::pow((x[0] - 0.5) / 0.15, 2));
+    W[1] = W[2] = W[3] = 0;
+    W[4] = std::pow(W[0], 1.4);
+  });
+  s.startUnsteady();
+  const int n = static_cast<int>(std::lround(T / dt));
+  for (int k = 0; k < n; ++k) {
+    const auto r = s.step(dt, 50, 9);
+    EXPECT_LT(r.residual, 1e-8 * r.residual0 + 1e-13);
+  }
+  std::vector<double> rho(s.dual().n_nodes);
+  for (int i = 0; i < s.dual().n_nodes; ++i) rho[i] = s.state()[5 * i];
+  return rho;
+}
+
+double rmsDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s / a.size());
+}
+}  // namespace
+
+TEST(AeroImplicit, Bdf2StaysSecondOrder) {
+  const double T = 0.3;
+  const auto ref = pulse(T / 320, T);
+  const double e1 = rmsDifference(pulse(T / 20, T), ref), e2 = rmsDifference(pulse(T / 40, T), ref),
+               e3 = rmsDifference(pulse(T / 80, T), ref);
+  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::printf("BDF2 pulse, block-implicit: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, r1, r2);
+  EXPECT_NEAR(r1, 2.0, 0.25);
+  EXPECT_NEAR(r2, 2.0, 0.25);
+}
