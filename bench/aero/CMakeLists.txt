@@ -12,3 +12,6 @@ target_link_libraries(aero_fingerprint PRIVATE flexflight_aero_core)
 # flow step on the same mesh: run_motion_bench.sh (Google Benchmark).
 add_executable(bench_motion bench_motion.cpp)
 target_link_libraries(bench_motion PRIVATE flexflight_aero_core benchmark::benchmark)
+# Block-implicit solver vs LU-SGS on the AGARD 445.6 wing (steady, dual time, memory): run_implicit.sh.
+add_executable(aero_implicit_bench implicit_bench.cpp)
+target_link_libraries(aero_implicit_bench PRIVATE flexflight_aero_core)

@@ -8,6 +8,12 @@
 // usage: diamond_wing <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C]
 //                     [--cfl-max C] [--growth G] [--tol T] [--csv file] [--threads 1,2]
 //                     [--sweep levels|blocks] [--no-limiter] [--venkat-k K]
+//                     [--linear lusgs|implicit] [--krylov-tol T]
+// --linear implicit: the block-implicit solver (ILU(0)/FGMRES) with its adaptive CFL from the
+// same initial CFL; the CPU time (user + sys of the process, all threads) is reported beside the
+// wall time, which a shared machine makes meaningless.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,9 +43,15 @@ long statusKiB(const char* field) {
   return 0;
 }
 
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 struct Sample {
   int iteration;
-  double wall, residual, cfl, Fx, Fy, Fz;
+  double wall, cpu, residual, cfl, Fx, Fy, Fz;
 };
 
 struct RunResult {
@@ -49,6 +61,13 @@ struct RunResult {
   int iterations = 0;
   double residual_drop = 0;
 };
+
+std::string loadAverage() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
 
 const char* arg(int& k, int argc, char** argv) {
   if (k + 1 >= argc) {
@@ -76,25 +95,44 @@ int run(int argc, char** argv) {
   std::vector<int> threads{1, 2};
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--flux") opt.flux = fluxSchemeFromName(arg(k, argc, argv));
-    else if (a == "--max-iter") max_iter = std::atoi(arg(k, argc, argv));
-    else if (a == "--orders") orders = std::atof(arg(k, argc, argv));
-    else if (a == "--cfl") opt.cfl = std::atof(arg(k, argc, argv));
-    else if (a == "--cfl-max") opt.cfl_max = std::atof(arg(k, argc, argv));
-    else if (a == "--growth") opt.cfl_growth = std::atof(arg(k, argc, argv));
-    else if (a == "--tol") tol = std::atof(arg(k, argc, argv));
-    else if (a == "--no-limiter") opt.limiter = false;
-    else if (a == "--venkat-k") opt.venkat_K = std::atof(arg(k, argc, argv));
-    else if (a == "--csv") csv = arg(k, argc, argv);
-    else if (a == "--sweep") {
+    if (a == "--flux")
+      opt.flux = fluxSchemeFromName(arg(k, argc, argv));
+    else if (a == "--max-iter")
+      max_iter = std::atoi(arg(k, argc, argv));
+    else if (a == "--orders")
+      orders = std::atof(arg(k, argc, argv));
+    else if (a == "--cfl")
+      opt.cfl = std::atof(arg(k, argc, argv));
+    else if (a == "--cfl-max")
+      opt.cfl_max = std::atof(arg(k, argc, argv));
+    else if (a == "--growth")
+      opt.cfl_growth = std::atof(arg(k, argc, argv));
+    else if (a == "--tol")
+      tol = std::atof(arg(k, argc, argv));
+    else if (a == "--no-limiter")
+      opt.limiter = false;
+    else if (a == "--venkat-k")
+      opt.venkat_K = std::atof(arg(k, argc, argv));
+    else if (a == "--csv")
+      csv = arg(k, argc, argv);
+    else if (a == "--krylov-tol")
+      opt.krylov_tolerance = std::atof(arg(k, argc, argv));
+    else if (a == "--linear") {
+      const std::string v = arg(k, argc, argv);
+      if (v != "lusgs" && v != "implicit") {
+        std::fprintf(stderr, "diamond_wing: --linear '%s' unknown, use lusgs or implicit\n", v.c_str());
+        return 2;
+      }
+      opt.linear_solver = v == "implicit" ? LinearSolverKind::BlockImplicit : LinearSolverKind::LuSgs;
+      if (v == "implicit") opt.cfl_max = 1e5;  // the adaptive ramp's ceiling
+    } else if (a == "--sweep") {
       const std::string v = arg(k, argc, argv);
       if (v != "levels" && v != "blocks") {
         std::fprintf(stderr, "diamond_wing: --sweep '%s' unknown, use levels or blocks\n", v.c_str());
         return 2;
       }
       opt.sweep_parallel = v == "blocks" ? SweepParallel::Blocks : SweepParallel::Levels;
-    }
-    else if (a == "--threads") {
+    } else if (a == "--threads") {
       threads.clear();
       std::stringstream ss(arg(k, argc, argv));
       std::string t;
@@ -118,11 +156,14 @@ int run(int argc, char** argv) {
   const double q = 0.5 * inf.rho * 4.0, S_ref = 0.5;
 
   std::printf("mesh %s: %d cells, %d nodes; read %.2f s\n", path.c_str(), cells, int(mesh.x.size()), read_wall);
-  std::printf("flux %s, order %d, limiter %s (K %g), LU-SGS sweeps %s, cfl %g -> %g (x%g), stop at %g decades or "
-              "%d iterations, tolerance %g\n",
-              opt.flux == FluxScheme::Roe ? "roe" : "ausm+up", opt.order, opt.limiter ? "on" : "off", opt.venkat_K,
-              opt.sweep_parallel == SweepParallel::Blocks ? "blocks" : "levels", opt.cfl, opt.cfl_max,
-              opt.cfl_growth, orders, max_iter, tol);
+  std::printf(
+      "flux %s, order %d, limiter %s (K %g), %s, cfl %g -> %g (x%g), stop at %g decades or "
+      "%d iterations, tolerance %g\n",
+      opt.flux == FluxScheme::Roe ? "roe" : "ausm+up", opt.order, opt.limiter ? "on" : "off", opt.venkat_K,
+      opt.linear_solver == LinearSolverKind::BlockImplicit
+          ? "block-implicit ILU(0)/FGMRES"
+          : (opt.sweep_parallel == SweepParallel::Blocks ? "LU-SGS sweeps blocks" : "LU-SGS sweeps levels"),
+      opt.cfl, opt.cfl_max, opt.cfl_growth, orders, max_iter, tol);
 
   std::vector<RunResult> runs;
   for (int nt : threads) {
@@ -140,12 +181,13 @@ int run(int argc, char** argv) {
     s.setBoundary("body", BoundaryKind::SlipWall);
     s.initializeFreeStream();
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = cpuSeconds();
     rr.setup_wall = std::chrono::duration<double>(t1 - t0).count();
     rr.rss_growth_kib = statusKiB("VmRSS:") - rssa;
     const auto res = s.solveSteady(max_iter, orders, [&](const IterationRecord& r) {
       const Loads L = s.loads({"body"}, {0, 0, 0}, inf.p);
       const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-      rr.hist.push_back({r.iteration, w, r.residual, r.cfl, L.force[0], L.force[1], L.force[2]});
+      rr.hist.push_back({r.iteration, w, cpuSeconds() - c1, r.residual, r.cfl, L.force[0], L.force[1], L.force[2]});
     });
     rr.iterations = res.iterations;
     rr.residual_drop = std::log10(res.residual0 / res.residual);
@@ -162,7 +204,10 @@ int run(int argc, char** argv) {
         1e6 * rr.hist.back().wall / (rr.iterations > 0 ? rr.iterations : 1) / cells, D, D / (q * S_ref),
         rr.hist.back().Fy, rr.hist.back().Fz, 100 * tol, settled.iteration, settled.wall,
         settled.wall + rr.setup_wall + read_wall);
-    std::printf("  memory: solver+mesh copy RSS growth %.0f B per cell\n", 1024.0 * rr.rss_growth_kib / cells);
+    std::printf("  CPU (user+sys, all threads): %.2f s to the end, %.2f s to the settled drag; load %s\n",
+                rr.hist.back().cpu, settled.cpu, loadAverage().c_str());
+    std::printf("  memory: solver+mesh copy RSS growth %.0f B per cell (at set-up); linear solver %.0f B per cell\n",
+                1024.0 * rr.rss_growth_kib / cells, double(s.linearSolverBytes()) / cells);
     std::fflush(stdout);
     if (!csv.empty() && runs.empty()) {
       std::ofstream f(csv);

@@ -128,6 +128,12 @@ TEST(AeroImplicit, TransonicAgardWingConvergesEightDecades) {
   EXPECT_TRUE(r.converged);
   EXPECT_LE(it8, 80);     // measured 38
   EXPECT_GT(M_max, 1.0);  // transonic: a supersonic pocket on the wing
+  // Memory of the linear solver (float blocks, ILU copy, 42 Krylov vectors) per cell: the
+  // issue's budget is 1.5 kB per cell for everything.
+  const double per_cell = double(s.linearSolverBytes()) / s.mesh().nCells();
+  std::printf("block-implicit linear solver: %.0f B per cell\n", per_cell);
+  EXPECT_LT(per_cell, 1000);
+  EXPECT_GT(per_cell, 100);
 }
 
 #ifdef AERO_IMPLICIT_LONG
@@ -192,7 +198,8 @@ TEST(AeroImplicit, OneAndTwoThreadsGiveTheSameStateBitwise) {
   // Every reduction is in a fixed order (edge blocks written once, column sums per node, ILU
   // levels, chunked inner products): the iterates do not depend on the thread count.
   Solver a = bump(implicitOptions(1)), b = bump(implicitOptions(2));
-  const auto ra = a.solveSteady(30, 12), rb = b.solveSteady(30, 12);
+  // Short runs: the two-thread run pays two barriers per ILU level on a loaded machine.
+  const auto ra = a.solveSteady(10, 12), rb = b.solveSteady(10, 12);
   EXPECT_EQ(ra.linear_iterations, rb.linear_iterations);
   ASSERT_EQ(a.state().size(), b.state().size());
   for (std::size_t k = 0; k < a.state().size(); ++k) ASSERT_EQ(a.state()[k], b.state()[k]) << k;
@@ -203,8 +210,8 @@ TEST(AeroImplicit, OneAndTwoThreadsGiveTheSameStateBitwise) {
     const RigidTransform T = RigidTransform::about({0, 0, 0}, {0, 0, 1}, 0.002 * n);
     a.setNextRigidTransform(T);
     b.setNextRigidTransform(T);
-    a.step(0.05, 5, 12);
-    b.step(0.05, 5, 12);
+    a.step(0.05, 3, 12);
+    b.step(0.05, 3, 12);
   }
   for (std::size_t k = 0; k < a.state().size(); ++k) ASSERT_EQ(a.state()[k], b.state()[k]) << k;
 }

@@ -17,7 +17,7 @@ class LinearOperator {
 struct KrylovOptions {
   double tolerance = 1e-2;  ///< relative: |b - A x| <= tolerance |b|
   int max_iterations = 40;  ///< matrix-vector products in all cycles
-  int restart = 20;         ///< Krylov vectors per cycle
+  int restart = 10;         ///< Krylov vectors per cycle
   int threads = 1;
 };
 

@@ -76,7 +76,7 @@ struct SolverOptions {
   // Block-implicit solver (linear_solver = BlockImplicit):
   double krylov_tolerance = 0.05;  ///< relative residual of each FGMRES solve
   int krylov_max_iter = 40;        ///< FGMRES iterations per solve (all restarts)
-  int krylov_restart = 20;         ///< Krylov vectors per cycle (memory: 2 restart + 2 vectors)
+  int krylov_restart = 10;         ///< Krylov vectors per cycle (memory: 2 restart + 2 vectors)
   /// Adaptive CFL: x cfl_growth while the residual falls, x cfl_cut when it rises by more than
   /// 10 % or a linear solve stops short of krylov_tolerance; within [cfl_min, cfl_max] (steady)
   /// and [cfl_min, cfl_inner_max] (dual-time inner iterations, from cfl_inner).
