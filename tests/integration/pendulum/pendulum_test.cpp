@@ -11,7 +11,6 @@
 // fixed hinge, so -m g.R = 0. Both FMUs and the oracle include geometric stiffening (the
 // packaged pendulum.modal has the geometric stiffness, format 2).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -27,10 +26,12 @@
 #include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/modal_integrals.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
+#include "master_run.hpp"
 
 namespace fs = std::filesystem;
 namespace st = flexflight::structure;
 using namespace flexflight::master;
+using flexflight::test::MasterRun;
 
 namespace {
 
@@ -38,18 +39,6 @@ constexpr int kModes = 4;  // pendulum.ssv: structure.n_modes
 constexpr int kTipNode = 41;
 
 const fs::path kSsd = fs::path(FLEXFLIGHT_SOURCE_DIR) / "examples/pendulum/pendulum.ssd";
-
-// A number of summary.json: the first "key": after the object "section":.
-double jsonNumber(const fs::path& file, const std::string& section, const std::string& key) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
-  const auto sec = s.find("\"" + section + "\":");
-  const auto p = sec == std::string::npos ? sec : s.find("\"" + key + "\":", sec);
-  if (p == std::string::npos) throw std::runtime_error(file.string() + ": no " + section + "." + key);
-  return std::strtod(s.c_str() + p + key.size() + 3, nullptr);
-}
 
 std::map<std::string, std::string> parametersOf(const Scenario& sc, const std::string& component) {
   std::map<std::string, std::string> v;
@@ -63,33 +52,6 @@ int nodeIndex(const st::ModalModel& m, int id) {
   for (int i = 0; i < m.nNodes(); ++i)
     if (m.node_ids[i] == id) return i;
   throw std::runtime_error("pendulum.modal has no node " + std::to_string(id));
-}
-
-// One co-simulation through the master library (flexflight run), its CSV and summary.
-struct MasterRun {
-  ResultTable csv;
-  double iterationsPerStep = 0, maxIterations = 0, wallSeconds = 0;
-};
-
-MasterRun runThroughMaster() {
-  std::string t = (fs::temp_directory_path() / "ff_pendulum_XXXXXX").string();
-  if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed");
-  const fs::path out = t;
-  RunOptions opt;
-  opt.scenario = kSsd;
-  opt.outDir = out;
-  opt.fmuDir = FLEXFLIGHT_FMU_DIR;
-  opt.plot = false;
-  std::ostringstream log, err;
-  if (runScenario(opt, log, err) != 0) throw std::runtime_error("flexflight run failed: " + err.str());
-  MasterRun r;
-  r.csv = readResultTable(out / "results.csv");
-  r.iterationsPerStep = jsonNumber(out / "summary.json", "convergence", "iterationsPerStep");
-  r.maxIterations = jsonNumber(out / "summary.json", "convergence", "maxIterations");
-  r.wallSeconds = jsonNumber(out / "summary.json", "result", "wallSeconds");
-  std::cout << log.str();
-  fs::remove_all(out);
-  return r;
 }
 
 }  // namespace
@@ -144,7 +106,7 @@ OracleHistory runOracle(const st::ModalModel& model, const st::ModalIntegrals& I
 }
 
 TEST(PendulumMaster, ImplicitCouplingMatchesTheMonolithicOracle) {
-  const MasterRun run = runThroughMaster();
+  const MasterRun run = flexflight::test::runThroughMaster(kSsd);
   const ResultTable& csv = run.csv;
   ASSERT_EQ(csv.rows.size(), 1501u);
 

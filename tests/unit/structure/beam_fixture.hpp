@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "flexflight/structure/elastic_dynamics.hpp"
 #include "flexflight/structure/fe_model.hpp"
 #include "flexflight/structure/modal_analysis.hpp"
 
@@ -63,5 +64,37 @@ inline std::vector<double> omegasOf(const ModalResult& r, Kind kind, double L) {
     if (classify(r.phi.col(k), L) == kind) w.push_back(std::sqrt(r.omega2(k)));
   return w;
 }
+
+// The spin-up beam of Kane, Ryan & Banerjee (1987), Wu & Haug (1990): a cantilever (L 10 m, rhoA
+// 1.2 kg/m, EI 14 000 N m^2, EA 2.8e7 N) clamped to a hub of zero radius spun up about z in
+// T_s = 15 s to Omega_s = 6 rad/s (above its first bending frequency 3.80 rad/s):
+// Omega(t) = Omega_s / T_s (t - T_s / (2 pi) sin(2 pi t / T_s)), then constant. In-plane (x-y)
+// bending only; 20 Euler-Bernoulli elements. tests/calculix/ccx_reference.py (case spinup)
+// builds the same beam for the nonlinear reference.
+struct KaneSpinUp {
+  static constexpr double L = 10.0, Omega_s = 6.0, T_s = 15.0;
+  static constexpr int kElements = 20;  // the tip is node index kElements
+
+  static ModalModel model(int n_modes) {
+    FeModel fe;
+    const int mat = fe.addMaterial({7e10, 2.6e10, 3000});
+    Section sec;
+    sec.A = 4e-4;
+    sec.Iy = sec.Iz = 2e-7;
+    sec.J = 4e-7;
+    fe.addLine(Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0, 0), kElements, mat, fe.addSection(sec));
+    fe.clamp(0);
+    fe.fixEverywhere(kUz | kRx | kRy);
+    return makeModalModel(fe, modalAnalysis(fe, {n_modes}));
+  }
+
+  // The hub's prescribed rate and its derivative at time t (no other load).
+  static void motion(double t, RigidMotion& mo, Eigen::VectorXd& Q) {
+    const bool up = t < T_s;
+    mo.w = Eigen::Vector3d(0, 0, up ? Omega_s / T_s * (t - T_s / (2 * M_PI) * std::sin(2 * M_PI * t / T_s)) : Omega_s);
+    mo.w_dot = Eigen::Vector3d(0, 0, up ? Omega_s / T_s * (1 - std::cos(2 * M_PI * t / T_s)) : 0.0);
+    Q.setZero();
+  }
+};
 
 }  // namespace flexflight::structure::test

@@ -418,36 +418,19 @@ TEST(FlexiblePendulum, SoftBarStaysBoundedWithStiffening) {
 }
 
 TEST(SpinUpBeam, StiffeningKeepsTheTipBoundedAboveTheFirstFrequency) {
-  // Kane, Ryan & Banerjee (1987), Wu & Haug (1990): a cantilever (L 10 m, rhoA 1.2 kg/m,
-  // EI 14 000 N m^2, EA 2.8e7 N) on a hub of zero radius spun up about z in T_s = 15 s to
-  // Omega_s = 6 rad/s, above its first bending frequency 3.80 rad/s:
-  // Omega(t) = Omega_s / T_s (t - T_s / (2 pi) sin(2 pi t / T_s)), then constant. In-plane
-  // (x-y) bending, 4 modes, driven through the structure FMU's core (prescribed rigid motion).
-  FeModel fe;
-  const int mat = fe.addMaterial({7e10, 2.6e10, 3000});
-  Section sec;
-  sec.A = 4e-4;
-  sec.Iy = sec.Iz = 2e-7;
-  sec.J = 4e-7;
-  fe.addLine(Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 0, 0), 20, mat, fe.addSection(sec));
-  fe.clamp(0);
-  fe.fixEverywhere(kUz | kRx | kRy);
+  // Kane, Ryan & Banerjee (1987): KaneSpinUp (beam_fixture.hpp), 4 modes, driven through the
+  // structure FMU's core (prescribed rigid motion).
   const int n = 4;
-  const ModalModel m = makeModalModel(fe, modalAnalysis(fe, {n}));
-  const double Os = 6.0, Ts = 15.0;
+  const ModalModel m = KaneSpinUp::model(n);
+  const double Ts = KaneSpinUp::T_s;
   const double w1 = 2 * M_PI * m.frequency_hz(0);
   EXPECT_NEAR(w1, 1.8751 * 1.8751 * std::sqrt(14000 / (1.2 * 1e4)), 2e-3 * w1);
   // In the plane of rotation the net centrifugal effect on mode 1 is (1.193 - 1) Omega^2.
   const ModalIntegrals Is(m, n), I0(withoutStiffening(m), n);
   const Eigen::Vector3d wz(0, 0, 1);
   EXPECT_NEAR(Is.kG(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), wz)(0, 0) + Is.Ncf(wz)(0, 0), 0.193, 0.003);
-  const ElasticInputs spin = [&](double t, RigidMotion& mo, Eigen::VectorXd& Q) {
-    const bool up = t < Ts;
-    mo.w = Eigen::Vector3d(0, 0, up ? Os / Ts * (t - Ts / (2 * M_PI) * std::sin(2 * M_PI * t / Ts)) : Os);
-    mo.w_dot = Eigen::Vector3d(0, 0, up ? Os / Ts * (1 - std::cos(2 * M_PI * t / Ts)) : 0.0);
-    Q.setZero();
-  };
-  const Eigen::RowVectorXd phiTip = m.phi.block(6 * 20 + 1, 0, 1, n);
+  const ElasticInputs spin = KaneSpinUp::motion;
+  const Eigen::RowVectorXd phiTip = m.phi.block(6 * KaneSpinUp::kElements + 1, 0, 1, n);
   double tipMax[2] = {0, 0}, tipLate[2] = {0, 0}, tDiverge = NAN;
   for (int on = 0; on < 2; ++on) {
     ElasticDynamics d(on ? Is : I0, ElasticIntegrator::RK4, 4);
