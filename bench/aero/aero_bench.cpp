@@ -159,6 +159,11 @@ int run(int argc, char** argv) {
     };
     s.setState(U0);
     s.startUnsteady();
+    // One untimed call each first: the moving pass's cell copy and spare arrays, the rigid
+    // steps' face moments are built once per run.
+    s.setNextPositions(deform(0.5));
+    s.setNextRigidTransform(RigidTransform::about({0.5, 0.5, 0.5}, {0, 0, 1}, 5e-4, {1e-3, 0, 0}));
+    s.startUnsteady();
     const auto def = best([&](int rep) { s.setNextPositions(deform(rep + 1)); });
     const auto rig = best([&](int rep) {
       s.setNextRigidTransform(RigidTransform::about({0.5, 0.5, 0.5}, {0, 0, 1}, 1e-3 * (rep + 1), {1e-3, 0, 0}));

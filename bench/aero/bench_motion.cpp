@@ -1,7 +1,8 @@
 // Cost of the moving-grid geometry per physical step against the flow solve of that step
 // (Google Benchmark; timed, not a test): spring-analogy deformation (one-time CHOLMOD
 // factorisation, per-step back-solve), mesh-quality check, spline transfer (one-time H, per-step
-// modal superposition and loads), and one dual-time step of 20 inner iterations on the same mesh.
+// modal superposition and loads), the solver's metrics and GCL data of a deformed and of a rigidly
+// moved level, and one dual-time step of 20 inner iterations on the same mesh.
 // usage: bench_motion <plate.msh>... [benchmark flags]  (bench/aero/run_motion_bench.sh)
 // Meshes from tests/unit/aero/geo/plate.geo: markers fin (moving), root (sliding), farfield.
 #include <benchmark/benchmark.h>
@@ -145,6 +146,14 @@ void registerMesh(const std::string& path) {
     std::vector<double> x;
     def->positions(finDisplacement(solver->mesh(), 1e-3), x);
     for (auto _ : st) solver->setNextPositions(x);
+    perCell(st, solver->mesh());
+  })->Unit(benchmark::kMillisecond);
+
+  // The same under rigid motion of the whole grid (rotated reference metrics, swept volumes from
+  // the reference faces' first moments).
+  benchmark::RegisterBenchmark(("geometry_rigid/" + tag).c_str(), [solver](benchmark::State& st) {
+    const RigidTransform T = RigidTransform::about({0.5, 0, 0}, {0, 0, 1}, 1e-3, {1e-3, 0, 0});
+    for (auto _ : st) solver->setNextRigidTransform(T);
     perCell(st, solver->mesh());
   })->Unit(benchmark::kMillisecond);
 

@@ -81,7 +81,12 @@ std::vector<int> rcm(const std::vector<std::vector<int>>& g, std::vector<int>& f
   return order;
 }
 
-Vec3 at(const std::vector<double>& x, int i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
+Vec3 at(const double* x, int i) {
+  return {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+}
+Vec3 at(const std::vector<double>& x, int i) {
+  return at(x.data(), i);
+}
 
 // The corners of the dual triangles at L sets of node positions at once (L = 2: both ends of a
 // time step for the swept volumes), so that every metric is built by one traversal.
@@ -90,13 +95,28 @@ using Points = std::array<Vec3, L>;
 
 // Interior dual triangles (edge midpoint m, face centroid cf, cell centroid ce) of every cell
 // face side: visit(e, sign, p, q, m, cf, ce), sign = +1 if the triangle's area vector
-// triangleAreaVector(m, ce, cf) points along edge e's orientation.
+// triangleAreaVector(m, ce, cf) points along edge e's orientation. Cells as `cells` lists them
+// (the mesh's order, or a CellTraversal's).
+struct CellArrays {
+  int n;
+  const CellType* type;
+  const int *ptr, *nodes, *edge_ptr, *edge;
+};
+CellArrays cellsOf(const Mesh& mesh, const DualMesh& d) {
+  return {mesh.nCells(),          mesh.cell_type.data(),  mesh.cell_ptr.data(),
+          mesh.cell_nodes.data(), d.cell_edge_ptr.data(), d.cell_edge.data()};
+}
+CellArrays cellsOf(const CellTraversal& t) {
+  return {
+      static_cast<int>(t.type.size()), t.type.data(), t.ptr.data(), t.nodes.data(), t.edge_ptr.data(), t.edge.data()};
+}
+
 template <int L, class Visit>
-void forEachDualTriangle(const Mesh& mesh, const DualMesh& d, const std::array<const double*, L>& x, Visit&& visit) {
-  for (int c = 0; c < mesh.nCells(); ++c) {
-    const CellTopology& t = topology(mesh.cell_type[c]);
-    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
-    const int* ce_map = &d.cell_edge[d.cell_edge_ptr[c]];
+void forEachDualTriangle(const CellArrays& cells, const std::array<const double*, L>& x, Visit&& visit) {
+  for (int c = 0; c < cells.n; ++c) {
+    const CellTopology& t = topology(cells.type[c]);
+    const int* cn = &cells.nodes[cells.ptr[c]];
+    const int* ce_map = &cells.edge[cells.edge_ptr[c]];
     Points<L> ce{};
     for (int l = 0; l < L; ++l) {
       for (int k = 0; k < t.n_nodes; ++k)
@@ -117,7 +137,7 @@ void forEachDualTriangle(const Mesh& mesh, const DualMesh& d, const std::array<c
         for (int l = 0; l < L; ++l)
           for (int a = 0; a < 3; ++a) m[l][a] = 0.5 * (x[l][3 * p + a] + x[l][3 * q + a]);
         const int e = ce_map[t.face_edge[f][k]];
-        visit(e, d.edge_i[e] == p ? 1.0 : -1.0, p, q, m, cf, ce);
+        visit(e, p < q ? 1.0 : -1.0, p, q, m, cf, ce);  // edge_i[e] < edge_j[e]
       }
     }
   }
@@ -317,49 +337,136 @@ DualMesh buildDualMesh(Mesh& mesh, const DualOptions& opt) {
   return d;
 }
 
-void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& d) {
-  const int n = d.n_nodes;
+namespace {
+
+// Where one traversal of the dual triangles writes: the metrics at the positions of the last
+// level (null: not wanted) and the volumes swept from the first level to the last (null: not
+// wanted, L = 1). One pass for both, so that a moving grid reads its cells once per step.
+struct PassOutput {
+  double* S = nullptr;
+  double* volume = nullptr;
+  double* face_node_S = nullptr;
+  double* swept_edge = nullptr;
+  double* swept_bvert = nullptr;
+};
+
+template <int L>
+void dualPass(const Mesh& mesh, const DualMesh& d, const CellArrays& cells, const std::array<const double*, L>& x,
+              const PassOutput& out) {
+  constexpr int l1 = L - 1;  // the level the metrics belong to
+  const bool metrics = out.S != nullptr;
+  const bool swept = L == 2 && out.swept_edge != nullptr;
+  forEachDualTriangle<L>(
+      cells, x, [&](int e, double sign, int p, int q, const Points<L>& m, const Points<L>& cf, const Points<L>& ce) {
+        const Vec3 s = triangleAreaVector(m[l1], ce[l1], cf[l1]);
+        if (metrics) {
+          for (int r = 0; r < 3; ++r) out.S[3 * e + r] += sign * s[r];
+          // Dual volume by the divergence theorem about each node (flat triangles
+          // through the node contribute nothing): V_p += (t - x_p).S/3.
+          const Vec3 xp = at(x[l1], p), xq = at(x[l1], q);
+          const Vec3 tc{(m[l1][0] + cf[l1][0] + ce[l1][0]) / 3, (m[l1][1] + cf[l1][1] + ce[l1][1]) / 3,
+                        (m[l1][2] + cf[l1][2] + ce[l1][2]) / 3};
+          out.volume[p] += ((tc[0] - xp[0]) * s[0] + (tc[1] - xp[1]) * s[1] + (tc[2] - xp[2]) * s[2]) / 3;
+          out.volume[q] -= ((tc[0] - xq[0]) * s[0] + (tc[1] - xq[1]) * s[1] + (tc[2] - xq[2]) * s[2]) / 3;
+        }
+        if (swept) out.swept_edge[e] += sign * sweptVolume(m[0], ce[0], cf[0], m[l1], ce[l1], cf[l1], s);
+      });
+  forEachBoundaryTriangle<L>(
+      mesh, x, [&](int kp, int kq, const Points<L>& xp, const Points<L>& m, const Points<L>& xq, const Points<L>& cf) {
+        const Vec3 sp = triangleAreaVector(xp[l1], m[l1], cf[l1]);
+        const Vec3 sq = triangleAreaVector(m[l1], xq[l1], cf[l1]);
+        if (metrics)
+          for (int r = 0; r < 3; ++r) {
+            out.face_node_S[3 * kp + r] += sp[r];
+            out.face_node_S[3 * kq + r] += sq[r];
+          }
+        if (swept) {
+          out.swept_bvert[d.face_bv[kp]] += sweptVolume(xp[0], m[0], cf[0], xp[l1], m[l1], cf[l1], sp);
+          out.swept_bvert[d.face_bv[kq]] += sweptVolume(m[0], xq[0], cf[0], m[l1], xq[l1], cf[l1], sq);
+        }
+      });
+}
+
+void checkVolumes(const Mesh& mesh, const std::vector<double>& x, const std::vector<double>& volume) {
+  for (std::size_t i = 0; i < volume.size(); ++i)
+    if (!(volume[i] > 0))
+      throw MeshError(mesh.source + ": node " + std::to_string(mesh.node_tag[i]) + " at (" + std::to_string(x[3 * i]) +
+                      ", " + std::to_string(x[3 * i + 1]) + ", " + std::to_string(x[3 * i + 2]) +
+                      ") has non-positive dual volume " + std::to_string(volume[i]) + " (tangled cells)");
+}
+
+// Boundary-vertex area vectors: sums of their face-node shares.
+void gatherBoundary(const DualMesh& d, const std::vector<double>& face_node_S, std::vector<double>& bv_S) {
+  bv_S.assign(3 * static_cast<std::size_t>(d.n_bvert), 0.0);
+  for (std::size_t k = 0; k < d.face_bv.size(); ++k)
+    for (int r = 0; r < 3; ++r) bv_S[3 * d.face_bv[k] + r] += face_node_S[3 * k + r];
+}
+
+void checkSize(const std::vector<double>& x, int n, const char* what) {
   if (static_cast<int>(x.size()) != 3 * n)
-    throw MeshError("computeMetrics: " + std::to_string(x.size()) + " coordinates for " +
-                    std::to_string(n) + " nodes (need 3 per node)");
+    throw MeshError(std::string(what) + ": " + std::to_string(x.size()) + " coordinates for " + std::to_string(n) +
+                    " nodes (need 3 per node)");
+}
+
+}  // namespace
+
+void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& d) {
+  checkSize(x, d.n_nodes, "computeMetrics");
   d.xyz = x;
   d.S.assign(3 * static_cast<std::size_t>(d.n_edges), 0.0);
-  d.volume.assign(n, 0.0);
-  d.bv_S.assign(3 * static_cast<std::size_t>(d.n_bvert), 0.0);
+  d.volume.assign(d.n_nodes, 0.0);
   d.face_node_S.assign(3 * mesh.face_nodes.size(), 0.0);
+  PassOutput out;
+  out.S = d.S.data();
+  out.volume = d.volume.data();
+  out.face_node_S = d.face_node_S.data();
+  dualPass<1>(mesh, d, cellsOf(mesh, d), {x.data()}, out);
+  checkVolumes(mesh, x, d.volume);
+  gatherBoundary(d, d.face_node_S, d.bv_S);
+}
 
-  forEachDualTriangle<1>(mesh, d, {x.data()},
-                         [&](int e, double sign, int p, int q, const Points<1>& m, const Points<1>& cf,
-                             const Points<1>& ce) {
-                           const Vec3 s = triangleAreaVector(m[0], ce[0], cf[0]);
-                           for (int r = 0; r < 3; ++r) d.S[3 * e + r] += sign * s[r];
-                           // Dual volume by the divergence theorem about each node (flat triangles
-                           // through the node contribute nothing): V_p += (t - x_p).S/3.
-                           const Vec3 xp = at(x, p), xq = at(x, q);
-                           const Vec3 tc{(m[0][0] + cf[0][0] + ce[0][0]) / 3, (m[0][1] + cf[0][1] + ce[0][1]) / 3,
-                                         (m[0][2] + cf[0][2] + ce[0][2]) / 3};
-                           d.volume[p] += ((tc[0] - xp[0]) * s[0] + (tc[1] - xp[1]) * s[1] + (tc[2] - xp[2]) * s[2]) / 3;
-                           d.volume[q] -= ((tc[0] - xq[0]) * s[0] + (tc[1] - xq[1]) * s[1] + (tc[2] - xq[2]) * s[2]) / 3;
-                         });
-  for (int i = 0; i < n; ++i)
-    if (!(d.volume[i] > 0))
-      throw MeshError(mesh.source + ": node " + std::to_string(mesh.node_tag[i]) + " at (" +
-                      std::to_string(x[3 * i]) + ", " + std::to_string(x[3 * i + 1]) + ", " +
-                      std::to_string(x[3 * i + 2]) + ") has non-positive dual volume " +
-                      std::to_string(d.volume[i]) + " (tangled cells)");
+CellTraversal localCellTraversal(const Mesh& mesh, const DualMesh& d) {
+  const int nc = mesh.nCells();
+  std::vector<int> first(nc), order(nc);
+  for (int c = 0; c < nc; ++c)
+    first[c] = *std::min_element(&mesh.cell_nodes[mesh.cell_ptr[c]], &mesh.cell_nodes[mesh.cell_ptr[c + 1]]);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return first[a] < first[b]; });
+  CellTraversal t;
+  t.type.reserve(nc);
+  t.nodes.reserve(mesh.cell_nodes.size());
+  t.edge.reserve(d.cell_edge.size());
+  for (int c : order) {
+    t.type.push_back(mesh.cell_type[c]);
+    t.nodes.insert(t.nodes.end(), &mesh.cell_nodes[mesh.cell_ptr[c]], &mesh.cell_nodes[mesh.cell_ptr[c + 1]]);
+    t.ptr.push_back(static_cast<int>(t.nodes.size()));
+    t.edge.insert(t.edge.end(), &d.cell_edge[d.cell_edge_ptr[c]], &d.cell_edge[d.cell_edge_ptr[c + 1]]);
+    t.edge_ptr.push_back(static_cast<int>(t.edge.size()));
+  }
+  return t;
+}
 
-  forEachBoundaryTriangle<1>(mesh, {x.data()},
-                             [&](int kp, int kq, const Points<1>& xp, const Points<1>& m, const Points<1>& xq,
-                                 const Points<1>& cf) {
-                               const Vec3 sp = triangleAreaVector(xp[0], m[0], cf[0]);
-                               const Vec3 sq = triangleAreaVector(m[0], xq[0], cf[0]);
-                               for (int r = 0; r < 3; ++r) {
-                                 d.face_node_S[3 * kp + r] += sp[r];
-                                 d.face_node_S[3 * kq + r] += sq[r];
-                               }
-                             });
-  for (std::size_t k = 0; k < mesh.face_nodes.size(); ++k)
-    for (int r = 0; r < 3; ++r) d.bv_S[3 * d.face_bv[k] + r] += d.face_node_S[3 * k + r];
+void computeMovingMetrics(const Mesh& mesh, const DualMesh& d, const std::vector<double>& x0,
+                          const std::vector<double>& x1, const CellTraversal& cells, MovingMetrics& m) {
+  if (static_cast<int>(cells.type.size()) != mesh.nCells())
+    throw MeshError("computeMovingMetrics: a cell traversal of " + std::to_string(cells.type.size()) + " cells for " +
+                    std::to_string(mesh.nCells()));
+  checkSize(x0, d.n_nodes, "computeMovingMetrics");
+  checkSize(x1, d.n_nodes, "computeMovingMetrics");
+  m.S.assign(3 * static_cast<std::size_t>(d.n_edges), 0.0);
+  m.volume.assign(d.n_nodes, 0.0);
+  m.face_node_S.assign(3 * mesh.face_nodes.size(), 0.0);
+  m.swept_edge.assign(d.n_edges, 0.0);
+  m.swept_bvert.assign(d.n_bvert, 0.0);
+  PassOutput out;
+  out.S = m.S.data();
+  out.volume = m.volume.data();
+  out.face_node_S = m.face_node_S.data();
+  out.swept_edge = m.swept_edge.data();
+  out.swept_bvert = m.swept_bvert.data();
+  dualPass<2>(mesh, d, cellsOf(cells), {x0.data(), x1.data()}, out);
+  checkVolumes(mesh, x1, m.volume);
+  gatherBoundary(d, m.face_node_S, m.bv_S);
 }
 
 void computeSweptVolumes(const Mesh& mesh, const DualMesh& d, const std::vector<double>& x0,
@@ -367,17 +474,40 @@ void computeSweptVolumes(const Mesh& mesh, const DualMesh& d, const std::vector<
                          std::vector<double>& swept_bvert) {
   swept_edge.assign(d.n_edges, 0.0);
   swept_bvert.assign(d.n_bvert, 0.0);
-  forEachDualTriangle<2>(mesh, d, {x0.data(), x1.data()},
-                         [&](int e, double sign, int, int, const Points<2>& m, const Points<2>& cf,
-                             const Points<2>& ce) {
-                           swept_edge[e] += sign * sweptVolume(m[0], ce[0], cf[0], m[1], ce[1], cf[1]);
-                         });
-  forEachBoundaryTriangle<2>(mesh, {x0.data(), x1.data()},
-                             [&](int kp, int kq, const Points<2>& xp, const Points<2>& m, const Points<2>& xq,
-                                 const Points<2>& cf) {
-                               swept_bvert[d.face_bv[kp]] += sweptVolume(xp[0], m[0], cf[0], xp[1], m[1], cf[1]);
-                               swept_bvert[d.face_bv[kq]] += sweptVolume(m[0], xq[0], cf[0], m[1], xq[1], cf[1]);
-                             });
+  PassOutput out;
+  out.swept_edge = swept_edge.data();
+  out.swept_bvert = swept_bvert.data();
+  dualPass<2>(mesh, d, cellsOf(mesh, d), {x0.data(), x1.data()}, out);
+}
+
+void computeFaceMoments(const Mesh& mesh, const DualMesh& d, const std::vector<double>& x, std::vector<double>& P_edge,
+                        std::vector<double>& P_bvert) {
+  checkSize(x, d.n_nodes, "computeFaceMoments");
+  P_edge.assign(9 * static_cast<std::size_t>(d.n_edges), 0.0);
+  P_bvert.assign(9 * static_cast<std::size_t>(d.n_bvert), 0.0);
+  // (c - o) s^T of a triangle of area vector s and centroid c, added to P (row-major).
+  auto add = [](double* P, const Vec3& o, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& s, double sign) {
+    for (int i = 0; i < 3; ++i) {
+      const double r = sign * ((a[i] + b[i] + c[i]) / 3 - o[i]);
+      for (int j = 0; j < 3; ++j) P[3 * i + j] += r * s[j];
+    }
+  };
+  forEachDualTriangle<1>(
+      cellsOf(mesh, d), {x.data()},
+      [&](int e, double sign, int p, int q, const Points<1>& m, const Points<1>& cf, const Points<1>& ce) {
+        const Vec3 o{0.5 * (x[3 * p] + x[3 * q]), 0.5 * (x[3 * p + 1] + x[3 * q + 1]),
+                     0.5 * (x[3 * p + 2] + x[3 * q + 2])};
+        add(&P_edge[9 * static_cast<std::size_t>(e)], o, m[0], ce[0], cf[0], triangleAreaVector(m[0], ce[0], cf[0]),
+            sign);
+      });
+  forEachBoundaryTriangle<1>(
+      mesh, {x.data()},
+      [&](int kp, int kq, const Points<1>& xp, const Points<1>& m, const Points<1>& xq, const Points<1>& cf) {
+        add(&P_bvert[9 * static_cast<std::size_t>(d.face_bv[kp])], xp[0], xp[0], m[0], cf[0],
+            triangleAreaVector(xp[0], m[0], cf[0]), 1.0);
+        add(&P_bvert[9 * static_cast<std::size_t>(d.face_bv[kq])], xq[0], m[0], xq[0], cf[0],
+            triangleAreaVector(m[0], xq[0], cf[0]), 1.0);
+      });
 }
 
 std::vector<double> integrateOverDualCells(const Mesh& mesh, const DualMesh& d, int n_comp,
@@ -400,7 +530,7 @@ std::vector<double> integrateOverDualCells(const Mesh& mesh, const DualMesh& d, 
       for (int c = 0; c < n_comp; ++c) out[static_cast<std::size_t>(n_comp) * i + c] += 0.25 * vol * val[c];
     }
   };
-  forEachDualTriangle<1>(mesh, d, {x.data()},
+  forEachDualTriangle<1>(cellsOf(mesh, d), {x.data()},
                          [&](int, double, int p, int q, const Points<1>& m, const Points<1>& cf, const Points<1>& ce) {
                            const Vec3 s = triangleAreaVector(m[0], ce[0], cf[0]);
                            add(p, at(x, p), m[0], cf[0], ce[0], s, 1.0);

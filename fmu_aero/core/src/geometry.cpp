@@ -30,7 +30,7 @@ RigidTransform RigidTransform::about(const Vec3& c, const Vec3& axis, double ang
 
 Geometry::Geometry(Mesh mesh, const DualOptions& opt) : mesh_(std::move(mesh)) {
   d_ = buildDualMesh(mesh_, opt);
-  computeLeastSquares();
+  computeLeastSquares(d_.xyz, lsq_inv_);
   storeReference();
   resetLevels();
   swept_e_.assign(d_.n_edges, 0.0);
@@ -47,16 +47,19 @@ void Geometry::storeReference() {
   vol_ref_ = d_.volume;
   lsq_ref_ = lsq_inv_;
   rigid_ = false;
+  pose_ = {true, RigidTransform{}};
+  face_moments_e_.clear();  // of the old reference; built again by the first rigid step
+  face_moments_b_.clear();
 }
 
-void Geometry::computeLeastSquares() {
-  // Least-squares matrices M = sum d d^T over the edges of each node, stored inverted.
+void Geometry::computeLeastSquares(const std::vector<double>& x, std::vector<double>& M) const {
+  // Least-squares matrices M = sum d d^T over the edges of each node, inverted in place.
   const int n = d_.n_nodes;
-  std::vector<double> M(6 * static_cast<std::size_t>(n), 0.0);
+  M.assign(6 * static_cast<std::size_t>(n), 0.0);
   for (int e = 0; e < d_.n_edges; ++e) {
     const int i = d_.edge_i[e], j = d_.edge_j[e];
-    const double* xi = &d_.xyz[3 * i];
-    const double* xj = &d_.xyz[3 * j];
+    const double* xi = &x[3 * i];
+    const double* xj = &x[3 * j];
     const double d[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
     const double m6[6] = {d[0] * d[0], d[0] * d[1], d[0] * d[2], d[1] * d[1], d[1] * d[2], d[2] * d[2]};
     for (int k = 0; k < 6; ++k) {
@@ -64,7 +67,6 @@ void Geometry::computeLeastSquares() {
       M[6 * j + k] += m6[k];
     }
   }
-  lsq_inv_.assign(6 * static_cast<std::size_t>(n), 0.0);
   for (int i = 0; i < n; ++i) {
     const double a = M[6 * i], b = M[6 * i + 1], c = M[6 * i + 2], d = M[6 * i + 3], e = M[6 * i + 4], f = M[6 * i + 5];
     const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
@@ -73,7 +75,7 @@ void Geometry::computeLeastSquares() {
     if (!(std::fabs(det) > 1e-14 * scale))
       throw MeshError(mesh_.source + ": node " + std::to_string(mesh_.node_tag[i]) +
                       " has coplanar neighbours; the least-squares gradient is singular");
-    double* r = &lsq_inv_[6 * i];
+    double* r = &M[6 * i];
     r[0] = A / det;
     r[1] = B / det;
     r[2] = C / det;
@@ -85,7 +87,7 @@ void Geometry::computeLeastSquares() {
 
 void Geometry::setPositions(const std::vector<double>& x) {
   computeMetrics(mesh_, x, d_);
-  computeLeastSquares();
+  computeLeastSquares(d_.xyz, lsq_inv_);
   storeReference();
   resetLevels();
   swept_e_.assign(d_.n_edges, 0.0);
@@ -100,30 +102,26 @@ void Geometry::setNextPositions(const std::vector<double>& x) {
   if (x.size() != d_.xyz.size())
     throw ConfigurationError("setNextPositions: " + std::to_string(x.size()) + " coordinates for " +
                              std::to_string(d_.n_nodes) + " nodes (need 3 per node, solver numbering)");
-  // Metrics into the live arrays, the old ones kept aside until the new grid is accepted.
-  DualMesh old;
-  old.S.swap(d_.S);
-  old.volume.swap(d_.volume);
-  old.bv_S.swap(d_.bv_S);
-  old.face_node_S.swap(d_.face_node_S);
-  old.xyz.swap(d_.xyz);
-  std::vector<double> old_lsq;
-  old_lsq.swap(lsq_inv_);
+  // Metrics, swept volumes and least-squares matrices into the spare arrays, swapped in once the
+  // new grid is accepted (the live ones stay as they were if it is not; no allocation per step).
+  if (cells_.type.empty()) cells_ = localCellTraversal(mesh_, d_);
   try {
-    computeMetrics(mesh_, x, d_);
-    computeLeastSquares();
+    computeMovingMetrics(mesh_, d_, x_n_, x, cells_, next_);
+    computeLeastSquares(x, lsq_next_);
   } catch (const MeshError& e) {
-    d_.S.swap(old.S);
-    d_.volume.swap(old.volume);
-    d_.bv_S.swap(old.bv_S);
-    d_.face_node_S.swap(old.face_node_S);
-    d_.xyz.swap(old.xyz);
-    lsq_inv_.swap(old_lsq);
     throw StepFailure(std::string("grid motion refused: ") + e.what());
   }
-  computeSweptVolumes(mesh_, d_, x_n_, d_.xyz, swept_e_, swept_b_);
+  d_.xyz = x;
+  d_.S.swap(next_.S);
+  d_.volume.swap(next_.volume);
+  d_.bv_S.swap(next_.bv_S);
+  d_.face_node_S.swap(next_.face_node_S);
+  swept_e_.swap(next_.swept_edge);
+  swept_b_.swap(next_.swept_bvert);
+  lsq_inv_.swap(lsq_next_);
   moving_ = true;
   rigid_ = false;
+  pose_.known = false;
 }
 
 namespace {
@@ -171,12 +169,71 @@ void Geometry::placeRigid(const RigidTransform& T) {
   }
   rigid_ = true;
   rigid_T_ = T;
+  pose_ = {true, T};
 }
 
 void Geometry::setNextRigidTransform(const RigidTransform& T) {
   placeRigid(T);
-  computeSweptVolumes(mesh_, d_, x_n_, d_.xyz, swept_e_, swept_b_);
+  if (pose_n_.known)
+    rigidSweptVolumes(pose_n_.T, T);
+  else  // level n was deformed: the general pass
+    computeSweptVolumes(mesh_, d_, x_n_, d_.xyz, swept_e_, swept_b_);
   moving_ = true;
+}
+
+namespace {
+// Cofactor matrix (row-major) of A: (A u) x (A v) = cof(A) (u x v); cof(R) = R for a rotation.
+std::array<double, 9> cofactor(const double* A) {
+  std::array<double, 9> C;
+  for (int i = 0; i < 3; ++i) {
+    const double* a = &A[3 * ((i + 1) % 3)];
+    const double* b = &A[3 * ((i + 2) % 3)];
+    C[3 * i] = a[1] * b[2] - a[2] * b[1];
+    C[3 * i + 1] = a[2] * b[0] - a[0] * b[2];
+    C[3 * i + 2] = a[0] * b[1] - a[1] * b[0];
+  }
+  return C;
+}
+}  // namespace
+
+void Geometry::rigidSweptVolumes(const RigidTransform& T0, const RigidTransform& T1) {
+  // Between two rigid placements every point of the reference moves as x(s) = A(s) y + b(s),
+  // A(s) = (1 - s) R0 + s R1: a dual face of reference area vector S sweeps
+  // dV = integral of d(y) . cof(A(s)) S over the face and s, d(y) = (R1 - R0) y + t1 - t0, i.e.
+  // dV = d(o) . (M S) + sum_ij B_ij P_ij with M = integral cof(A) ds (quadratic in s: Simpson is
+  // exact), B = (R1 - R0)^T M and P the face's first moment about o (computeFaceMoments): one
+  // small product per face instead of a pass over the cells. Summed over a closed dual cell it
+  // is V (det R1 - det R0): zero to round-off, the GCL.
+  if (face_moments_e_.empty()) computeFaceMoments(mesh_, d_, x_ref_, face_moments_e_, face_moments_b_);
+  double Am[9], D[9];
+  for (int k = 0; k < 9; ++k) {
+    Am[k] = 0.5 * (T0.R[k] + T1.R[k]);
+    D[k] = T1.R[k] - T0.R[k];
+  }
+  const auto C0 = cofactor(T0.R.data()), Cm = cofactor(Am), C1 = cofactor(T1.R.data());
+  double M[9], B[9];
+  for (int k = 0; k < 9; ++k) M[k] = (C0[k] + 4 * Cm[k] + C1[k]) / 6;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) B[3 * i + j] = D[i] * M[j] + D[3 + i] * M[3 + j] + D[6 + i] * M[6 + j];
+  const double dt[3] = {T1.t[0] - T0.t[0], T1.t[1] - T0.t[1], T1.t[2] - T0.t[2]};
+  auto face = [&](const double* o, const double* S, const double* P) {
+    double d[3], v = 0;
+    for (int r = 0; r < 3; ++r) d[r] = D[3 * r] * o[0] + D[3 * r + 1] * o[1] + D[3 * r + 2] * o[2] + dt[r];
+    for (int r = 0; r < 3; ++r) v += d[r] * (M[3 * r] * S[0] + M[3 * r + 1] * S[1] + M[3 * r + 2] * S[2]);
+    for (int k = 0; k < 9; ++k) v += B[k] * P[k];
+    return v;
+  };
+  swept_e_.resize(d_.n_edges);
+  swept_b_.resize(d_.n_bvert);
+  for (int e = 0; e < d_.n_edges; ++e) {
+    const double* xi = &x_ref_[3 * static_cast<std::size_t>(d_.edge_i[e])];
+    const double* xj = &x_ref_[3 * static_cast<std::size_t>(d_.edge_j[e])];
+    const double o[3] = {0.5 * (xi[0] + xj[0]), 0.5 * (xi[1] + xj[1]), 0.5 * (xi[2] + xj[2])};
+    swept_e_[e] = face(o, &S_ref_[3 * static_cast<std::size_t>(e)], &face_moments_e_[9 * static_cast<std::size_t>(e)]);
+  }
+  for (int b = 0; b < d_.n_bvert; ++b)
+    swept_b_[b] = face(&x_ref_[3 * static_cast<std::size_t>(d_.bv_node[b])],
+                       &bv_S_ref_[3 * static_cast<std::size_t>(b)], &face_moments_b_[9 * static_cast<std::size_t>(b)]);
 }
 
 void Geometry::computeGridFluxes(double c0, double c2, double dt) {
@@ -193,6 +250,7 @@ void Geometry::advance() {
   vol_n_ = d_.volume;
   swept_e_prev_.swap(swept_e_);
   swept_b_prev_.swap(swept_b_);
+  pose_n_ = pose_;
   // Until the next motion, level n+1 stays where n is: nothing is swept.
   swept_e_.assign(d_.n_edges, 0.0);
   swept_b_.assign(d_.n_bvert, 0.0);
@@ -203,6 +261,7 @@ void Geometry::resetLevels() {
   x_nm1_ = d_.xyz;
   vol_n_ = d_.volume;
   vol_nm1_ = d_.volume;
+  pose_n_ = pose_;
   swept_e_prev_.assign(d_.n_edges, 0.0);
   swept_b_prev_.assign(d_.n_bvert, 0.0);
   swept_e_.assign(d_.n_edges, 0.0);
@@ -230,6 +289,8 @@ Geometry::Levels Geometry::levels() const {
   L.moving = moving_;
   L.rigid = rigid_;
   L.rigid_T = rigid_T_;
+  L.pose = pose_;
+  L.pose_n = pose_n_;
   return L;
 }
 
@@ -237,14 +298,27 @@ void Geometry::setLevels(const Levels& L) {
   if (L.x_np1.size() != d_.xyz.size() || L.vg_n.size() != d_.vg_n.size())
     throw ConfigurationError("state of a different mesh (" + std::to_string(L.x_np1.size() / 3) +
                              " nodes, this solver has " + std::to_string(d_.n_nodes) + ")");
-  // Metrics rebuilt by the path that made them, so that they are the same bits.
+  // Metrics rebuilt by the path that made them, so that they are the same bits: rotated, the
+  // reference grid's (computeMetrics), or a deformed level's (the moving pass over cells_).
   if (L.rigid)
     placeRigid(L.rigid_T);
-  else if (rigid_ || L.x_np1 != d_.xyz) {
-    computeMetrics(mesh_, L.x_np1, d_);
-    computeLeastSquares();
+  else if (rigid_ || L.pose.known != pose_.known || L.x_np1 != d_.xyz) {
+    if (L.pose.known) {
+      computeMetrics(mesh_, L.x_np1, d_);
+    } else {
+      if (cells_.type.empty()) cells_ = localCellTraversal(mesh_, d_);
+      computeMovingMetrics(mesh_, d_, L.x_np1, L.x_np1, cells_, next_);
+      d_.xyz = L.x_np1;
+      d_.S.swap(next_.S);
+      d_.volume.swap(next_.volume);
+      d_.bv_S.swap(next_.bv_S);
+      d_.face_node_S.swap(next_.face_node_S);
+    }
+    computeLeastSquares(d_.xyz, lsq_inv_);
     rigid_ = false;
   }
+  pose_ = L.pose;
+  pose_n_ = L.pose_n;
   x_n_ = L.x_n;
   x_nm1_ = L.x_nm1;
   vol_n_ = L.vol_n;

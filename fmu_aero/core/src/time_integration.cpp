@@ -244,6 +244,10 @@ void Solver::TimeState::write(ByteWriter& w) const {
   w.put(geometry.moving);
   w.put(geometry.rigid);
   w.put(geometry.rigid_T);
+  for (const RigidPose* p : {&geometry.pose, &geometry.pose_n}) {
+    w.put(p->known);
+    w.put(p->T);
+  }
   w.put(time);
   w.put(dt_prev);
   w.put(n_steps);
@@ -258,6 +262,10 @@ Solver::TimeState Solver::TimeState::read(ByteReader<ConfigurationError>& r) {
   r.get(st.geometry.moving);
   r.get(st.geometry.rigid);
   r.get(st.geometry.rigid_T);
+  for (RigidPose* p : {&st.geometry.pose, &st.geometry.pose_n}) {
+    r.get(p->known);
+    r.get(p->T);
+  }
   r.get(st.time);
   r.get(st.dt_prev);
   r.get(st.n_steps);

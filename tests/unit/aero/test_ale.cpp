@@ -111,6 +111,34 @@ TEST(AeroAle, FreeStreamPreservedUnderRigidTransformsOfTheReferenceGrid) {
   EXPECT_LT(dV, 1e-12);
 }
 
+// Rigid steps take their swept volumes from the reference faces' first moments; they must be the
+// volumes the general pass over the dual triangles integrates for the same straight-line paths
+// (free-stream preservation alone does not see a wrong split between the faces of a cell).
+TEST(AeroAle, RigidStepSweptVolumesAreThoseOfTheGeneralPass) {
+  Geometry rigid(readGmsh(meshPath("box_fine.msh")), DualOptions{});
+  DualOptions same;
+  same.renumber = false;  // the mesh as renumbered above: the same nodes and edges
+  Geometry general(rigid.mesh(), same);
+  double worst = 0;
+  for (int n = 1; n <= 3; ++n) {
+    const double t = 0.4 * n;
+    rigid.setNextRigidTransform(RigidTransform::about({0.5, 0.5, 0.5}, {1, 2, -1}, t, {0.5 * t, 0, -t * t}));
+    general.setNextPositions(rigid.x());
+    double scale = 0, d = 0;
+    for (std::size_t e = 0; e < rigid.sweptEdge().size(); ++e) {
+      scale = std::max(scale, std::fabs(general.sweptEdge()[e]));
+      d = std::max(d, std::fabs(rigid.sweptEdge()[e] - general.sweptEdge()[e]));
+    }
+    for (std::size_t b = 0; b < rigid.sweptBoundary().size(); ++b)
+      d = std::max(d, std::fabs(rigid.sweptBoundary()[b] - general.sweptBoundary()[b]));
+    worst = std::max(worst, d / scale);
+    rigid.advance();
+    general.advance();
+  }
+  std::printf("rigid steps (0.4 rad each): swept volumes against the general pass %.2e relative\n", worst);
+  EXPECT_LT(worst, 2e-14);
+}
+
 TEST(AeroAle, WallDistanceOfTheGeometry) {
   SolverOptions opt;
   FreeStream inf;

@@ -18,23 +18,24 @@ inline Vec3 triangleAreaVector(const Vec3& o, const Vec3& a, const Vec3& b) {
 }
 
 /// Volume swept by the triangle (o, a, b) whose corners move on straight lines from level 0 to
-/// level 1, positive along its area vector: mean corner displacement times the time-averaged
-/// area vector (quadratic in time, so Simpson's rule is exact). Summed over the closed surface
-/// of a dual cell it equals the change of the cell's volume exactly (the discrete GCL).
+/// level 1, positive along its area vector, given its area vector s1 at level 1: mean corner
+/// displacement times the time-averaged area vector. With u = a - o, v = b - o the area vector
+/// is quadratic in time and its mean is (S0 + S1)/2 - du x dv / 12 (exact). Summed over the
+/// closed surface of a dual cell it equals the change of the cell's volume exactly (the
+/// discrete GCL).
 inline double sweptVolume(const Vec3& o0, const Vec3& a0, const Vec3& b0, const Vec3& o1, const Vec3& a1,
-                          const Vec3& b1) {
-  Vec3 om, am, bm, d;
+                          const Vec3& b1, const Vec3& s1) {
+  const Vec3 s0 = triangleAreaVector(o0, a0, b0);
+  Vec3 du, dv, d;
   for (int k = 0; k < 3; ++k) {
-    om[k] = 0.5 * (o0[k] + o1[k]);
-    am[k] = 0.5 * (a0[k] + a1[k]);
-    bm[k] = 0.5 * (b0[k] + b1[k]);
+    du[k] = (a1[k] - o1[k]) - (a0[k] - o0[k]);
+    dv[k] = (b1[k] - o1[k]) - (b0[k] - o0[k]);
     d[k] = (o1[k] - o0[k] + a1[k] - a0[k] + b1[k] - b0[k]) / 3;
   }
-  const Vec3 s0 = triangleAreaVector(o0, a0, b0), sm = triangleAreaVector(om, am, bm),
-             s1 = triangleAreaVector(o1, a1, b1);
+  const Vec3 w{du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
   double v = 0;
-  for (int k = 0; k < 3; ++k) v += d[k] * (s0[k] + 4 * sm[k] + s1[k]);
-  return v / 6;
+  for (int k = 0; k < 3; ++k) v += d[k] * (0.5 * (s0[k] + s1[k]) - w[k] / 12);
+  return v;
 }
 
 struct DualMesh {
@@ -99,10 +100,40 @@ void computeMetrics(const Mesh& mesh, const std::vector<double>& x, DualMesh& du
 std::vector<double> integrateOverDualCells(const Mesh& mesh, const DualMesh& dual, int n_comp,
                                            const std::function<void(const Vec3& x, double* f)>& f);
 
+/// The metrics of DualMesh that move with the grid (at x1) and the volumes swept by the dual
+/// faces when the nodes move on straight lines from x0 to x1: per edge (oriented edge_i ->
+/// edge_j, as S) and per boundary vertex (outward).
+struct MovingMetrics {
+  std::vector<double> S, volume, bv_S, face_node_S, swept_edge, swept_bvert;
+};
+
+/// The cells' nodes and edges (as Mesh::cell_nodes and DualMesh::cell_edge) copied in the order
+/// of their lowest node: with the nodes in RCM order, a traversal of this copy reads node- and
+/// edge-indexed arrays nearly in sequence (the moving grid's pass, every step).
+struct CellTraversal {
+  std::vector<CellType> type;
+  std::vector<int> ptr{0}, nodes, edge_ptr{0}, edge;
+};
+CellTraversal localCellTraversal(const Mesh& mesh, const DualMesh& dual);
+
+/// Metrics at x1 and swept volumes from x0 in one traversal of the dual triangles, the cells as
+/// `cells` lists them (the metrics are computeMetrics' to round-off, summed in another order).
+/// Throws MeshError naming the node of a non-positive dual volume. Reuses the capacity of `out`
+/// (no allocation once sized).
+void computeMovingMetrics(const Mesh& mesh, const DualMesh& dual, const std::vector<double>& x0,
+                          const std::vector<double>& x1, const CellTraversal& cells, MovingMetrics& out);
+
 /// Volumes swept by the dual faces when the nodes move on straight lines from x0 to x1: per edge
 /// (oriented edge_i -> edge_j, as S) and per boundary vertex (outward).
 void computeSweptVolumes(const Mesh& mesh, const DualMesh& dual, const std::vector<double>& x0,
                          const std::vector<double>& x1, std::vector<double>& swept_edge,
                          std::vector<double>& swept_bvert);
+
+/// First moments of the dual faces at positions x: per edge the sum over its dual triangles of
+/// (c - o) s^T (centroid c, signed area vector s as S, o the edge midpoint), per boundary vertex
+/// the same over its boundary shares with o its node; 9 per edge / vertex, row-major. Under a
+/// motion x = A(t) x + b(t) the volume a face sweeps is linear in them (Geometry's rigid steps).
+void computeFaceMoments(const Mesh& mesh, const DualMesh& dual, const std::vector<double>& x,
+                        std::vector<double>& P_edge, std::vector<double>& P_bvert);
 
 }  // namespace flexflight::aero

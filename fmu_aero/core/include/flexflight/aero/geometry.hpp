@@ -24,6 +24,12 @@ struct RigidTransform {
   static RigidTransform about(const Vec3& centre, const Vec3& axis, double angle, const Vec3& shift = {0, 0, 0});
 };
 
+/// Whether a time level is a rigid placement T of the reference grid (known), and which.
+struct RigidPose {
+  bool known = false;
+  RigidTransform T;
+};
+
 class Geometry {
  public:
   /// Renumbers the mesh nodes (DualOptions::renumber) and computes the metrics at Mesh::x.
@@ -56,7 +62,9 @@ class Geometry {
   /// A tangled grid throws flexflight::StepFailure naming the node; the geometry is then unchanged.
   void setNextPositions(const std::vector<double>& x);
   /// Level n+1 as a rigid transform of the reference grid: the reference metrics are rotated
-  /// (no volume or least-squares recomputation); only the swept volumes are integrated.
+  /// (no volume or least-squares recomputation); the swept volumes follow from the reference
+  /// faces' first moments when level n is rigid too (one small product per face), else from a
+  /// pass over the dual triangles.
   void setNextRigidTransform(const RigidTransform& T);
 
   /// Grid-velocity fluxes of a step of length dt whose BDF weights of V^{n+1} and V^{n-1} are c0
@@ -77,14 +85,16 @@ class Geometry {
     std::vector<double> x_np1, x_n, x_nm1, vol_n, vol_nm1, swept_e, swept_b, swept_e_prev, swept_b_prev, vg_n, bv_vg_n;
     bool moving = false, rigid = false;
     RigidTransform rigid_T;
+    RigidPose pose, pose_n;  // levels n+1 and n as rigid placements, if they are
   };
   Levels levels() const;
   void setLevels(const Levels& L);
 
  private:
-  void computeLeastSquares();
+  void computeLeastSquares(const std::vector<double>& x, std::vector<double>& lsq_inv) const;
   void storeReference();
   void placeRigid(const RigidTransform& T);
+  void rigidSweptVolumes(const RigidTransform& T0, const RigidTransform& T1);
 
   Mesh mesh_;
   DualMesh d_;
@@ -94,8 +104,14 @@ class Geometry {
   bool moving_ = false;
   // Reference grid (Mesh::x or the last setPositions) and its metrics, for rigid transforms.
   std::vector<double> x_ref_, S_ref_, bv_S_ref_, face_S_ref_, vol_ref_, lsq_ref_;
-  bool rigid_ = false;  // level n+1 is rigid_T_ of the reference
+  bool rigid_ = false;  // level n+1 is rigid_T_ of the reference, its metrics rotated ones
   RigidTransform rigid_T_;
+  RigidPose pose_, pose_n_;  // levels n+1 and n as rigid placements (the reference itself: identity)
+  std::vector<double> face_moments_e_, face_moments_b_;  // of the reference, once rigid steps are taken
+  // Spare arrays the next level's metrics are computed into (swapped with the live ones).
+  MovingMetrics next_;
+  CellTraversal cells_;  // the moving pass's copy of the cells (localCellTraversal), once deformed
+  std::vector<double> lsq_next_;
 };
 
 }  // namespace flexflight::aero
