@@ -210,7 +210,7 @@ int run(int argc, char** argv) {
   const Mesh mesh = readGmsh(argv[1]);
   const int cells = mesh.nCells();
   const FreeStream inf = FreeStream::fromMach(0.96, M_PI / 180, 0, 1e5, 288.15);
-  std::printf("mesh %s: %d cells, %zu nodes; load %s\n", argv[1], cells, mesh.x.size() / 3, loadAverage().c_str());
+  std::printf("mesh %s: %d cells, %zu nodes; load %s\n", argv[1], cells, mesh.x.size(), loadAverage().c_str());
   for (const std::string& name : solvers) {
     if (name != "lusgs" && name != "implicit") {
       std::fprintf(stderr, "implicit_bench: solver '%s' unknown, use lusgs or implicit\n", name.c_str());

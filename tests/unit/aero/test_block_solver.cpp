@@ -297,5 +297,5 @@ TEST(AeroJacobian, AssembledMatrixEqualsDifferencesOfTheFirstOrderResidual) {
     ref = std::max(ref, std::fabs(fd));
   }
   std::printf("assembled matrix vs differences: max error %.3e of %.3e\n", err, ref);
-  EXPECT_LT(err, 1e-5 * ref);  // float blocks: about 1e-7 relative
+  EXPECT_LT(err, 5e-7 * ref);  // float blocks: about 1e-7 relative (measured 8e-8)
 }

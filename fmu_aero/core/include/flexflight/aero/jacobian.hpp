@@ -3,7 +3,8 @@
 //   A = V/dtau + c_V V + dR1/dU,
 // with R1 the first-order residual: Roe's flux with |A| frozen on each edge (node states, the
 // grid-velocity term in the flux Jacobians), each boundary vertex's Jacobian block. The
-// second-order residual keeps this matrix (defect correction, as SU2 and FUN3D do).
+// second-order residual keeps this matrix (defect correction, as SU2 and FUN3D do). Strong
+// boundary rows (BoundaryCondition::hasStrongRows; no Euler condition has any) are not in it yet.
 #include <vector>
 
 #include "flexflight/aero/block_matrix.hpp"
