@@ -35,9 +35,10 @@ constexpr const char* kUsage =
     "usage: flexflight <command> [options]\n"
     "\n"
     "commands:\n"
-    "  run SCENARIO.ssd   run an SSP 1.0 scenario, write DIR/results.csv (and results.png)\n"
+    "  run SCENARIO.ssd   run an SSP 1.0 scenario (.ssd, or an .ssp archive), write DIR/results.csv (and results.png)\n"
     "  info FMU           list an FMU's variables and capabilities\n"
     "  check FMU          validate an FMU (schema, rules, load, instantiate, one step)\n"
+    "  export SCENARIO -o X.ssp  write the scenario as a complete SSP archive for other tools\n"
     "  sweep SCENARIO     run a grid of parameter values in parallel, collect one table\n"
     "  flutter CONFIG     find the flutter boundary (damping vs flow speed) of a scenario\n"
     "  modes MODEL -o F   FE model -> modal model file for the structure and aero FMUs\n"
@@ -72,6 +73,18 @@ constexpr const char* kRunUsage =
     "\n"
     "Exit status: 0 success; 1 scenario or runtime error (the rows computed so far stay in\n"
     "results.csv); 2 usage error.\n";
+
+constexpr const char* kExportUsage =
+    "usage: flexflight export SCENARIO.ssd -o OUT.ssp [--fmu-dir DIR]\n"
+    "\n"
+    "Writes OUT.ssp, an SSP 1.0 archive other SSP tools import (OMSimulator, ...):\n"
+    "SystemStructure.ssd with its FMUs and .ssv files copied into resources/, and the\n"
+    "vector connections (org.flexflight.connections, which other tools ignore) expanded\n"
+    "into plain ssd:Connection elements. The scenario is checked against the FMUs first.\n"
+    "  -o FILE            the archive to write\n"
+    "  --fmu-dir DIR      where to look for an FMU that is not found relative to the .ssd\n"
+    "                     (default: the build's fmus/ directory)\n"
+    "Exit status 0 on success; 1 scenario error (nothing written); 2 usage error.\n";
 
 constexpr const char* kInfoUsage =
     "usage: flexflight info FMU\n"
@@ -180,6 +193,30 @@ int runCommand(const std::vector<std::string>& args) {
   return flexflight::master::runScenario(opt, std::cout, std::cerr);
 }
 
+int exportCommand(const std::vector<std::string>& args) {
+  std::string ssd, out, fmuDir;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (isHelp(a)) {
+      std::cout << kExportUsage;
+      return 0;
+    }
+    if (a == "-o" || a == "--fmu-dir") {
+      if (i + 1 >= args.size()) return usageError(a + " needs a value", kExportUsage);
+      (a == "-o" ? out : fmuDir) = args[++i];
+    } else if (a.size() > 1 && a[0] == '-') {
+      return usageError("export: unknown option '" + a + "'", kExportUsage);
+    } else if (!ssd.empty()) {
+      return usageError("export: more than one scenario given", kExportUsage);
+    } else {
+      ssd = a;
+    }
+  }
+  if (ssd.empty()) return usageError("export: no scenario given", kExportUsage);
+  if (out.empty()) return usageError("export: no output archive given (-o OUT.ssp)", kExportUsage);
+  return flexflight::master::exportCommand(ssd, out, fmuDir, std::cout, std::cerr);
+}
+
 int fmuCommand(const std::string& cmd, const std::vector<std::string>& args, const char* usage) {
   std::string fmu;
   for (const auto& a : args) {
@@ -222,6 +259,7 @@ int main(int argc, char** argv) {
   if (cmd == "run") return runCommand(rest);
   if (cmd == "info") return fmuCommand(cmd, rest, kInfoUsage);
   if (cmd == "check") return fmuCommand(cmd, rest, kCheckUsage);
+  if (cmd == "export") return exportCommand(rest);
   if (cmd == "sweep") return flexflight::app::sweepCommand(rest);
   if (cmd == "flutter") return flexflight::app::flutterCommand(rest);
   if (cmd == "modes") return flexflight::structure::modesCommand(rest, std::cout, std::cerr);

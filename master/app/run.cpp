@@ -26,6 +26,7 @@
 #include "flexflight/master/fmu_slave.hpp"
 #include "flexflight/master/run.hpp"
 #include "flexflight/master/scenario.hpp"
+#include "flexflight/master/ssp_archive.hpp"
 
 extern char** environ;
 
@@ -298,7 +299,10 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     }
     ScenarioOptions so;
     so.fmuDir = opt.fmuDir ? *opt.fmuDir : fs::path(FLEXFLIGHT_DEFAULT_FMU_DIR);
-    Scenario sc = readScenario(opt.scenario, so);
+    // An .ssp runs from its unpacked SystemStructure.ssd (the FMUs are in its resources/).
+    std::optional<SspArchive> ssp;
+    if (opt.scenario.extension() == ".ssp") ssp.emplace(opt.scenario);
+    Scenario sc = readScenario(ssp ? ssp->ssd() : opt.scenario, so);
 
     // One unpacked FMU per file, one instance per component.
     std::map<fs::path, std::shared_ptr<Fmu>> fmus;
@@ -571,6 +575,20 @@ int runScenario(const RunOptions& cliOptions, std::ostream& out, std::ostream& e
     return 0;
   } catch (const Error& e) {
     err << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int exportCommand(const fs::path& ssd, const fs::path& out, const fs::path& fmuDir, std::ostream& os,
+                  std::ostream& err) {
+  try {
+    ScenarioOptions so;
+    so.fmuDir = fmuDir.empty() ? fs::path(FLEXFLIGHT_DEFAULT_FMU_DIR) : fmuDir;
+    exportSsp(ssd, so, out);
+    os << "wrote " << out.string() << " (" << fs::file_size(out) << " bytes): SystemStructure.ssd and resources/\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "flexflight export: " << e.what() << "\n";
     return 1;
   }
 }

@@ -81,6 +81,11 @@ struct RunOptions {
 // plot) are used: everything else comes from outDir/checkpoint.ffc.
 int runScenario(const RunOptions& options, std::ostream& out, std::ostream& err);
 
+// `flexflight export SSD -o OUT.ssp`: exportSsp (ssp_archive.hpp) with the run's FMU lookup
+// (fmuDir, default the build's fmus/); prints the archive's contents, errors to err; 0 or 1.
+int exportCommand(const std::filesystem::path& ssd, const std::filesystem::path& out,
+                  const std::filesystem::path& fmuDir, std::ostream& os, std::ostream& err);
+
 // Runs a plotting script: `python3 ARGS...` with python3 from PATH, then /usr/bin/python3 if the
 // first is missing or lacks matplotlib (the scripts exit 3 then); returns the exit status (127:
 // no python3 could be started).
