@@ -5,6 +5,7 @@
 #include <libxml/tree.h>
 #include <minizip/zip.h>
 
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <iterator>
@@ -157,6 +158,69 @@ void appendConnections(xmlDoc* doc, xmlNode* system, const std::vector<Connectio
   }
 }
 
+// Every input, output and parameter of each component's FMU as an ssd:Connector (those the
+// .ssd declares stay as written). Optional in SSP, but importers such as OMSimulator connect
+// and parameterise only declared connectors.
+void declareConnectors(xmlDoc* doc, xmlNode* n, const ComponentVariables& vars) {
+  for (xmlNode* c : xml::children(n)) {
+    declareConnectors(doc, c, vars);
+    if (!xml::is(c, kSsdNamespace, "Component")) continue;
+    const auto name = xml::attr(c, "name");
+    const auto it = name ? vars.find(*name) : vars.end();
+    if (it == vars.end()) continue;
+    xmlNs* ssd = xmlSearchNsByHref(doc, c, BAD_CAST kSsdNamespace);
+    xmlNs* ssc = xmlSearchNsByHref(doc, c, BAD_CAST kSscNamespace);
+    if (!ssc) ssc = xmlNewNs(xmlDocGetRootElement(doc), BAD_CAST kSscNamespace, BAD_CAST "ssc");
+    xmlNode* connectors = child(c, "Connectors");
+    if (!connectors) {  // schema order: the first child of a component
+      connectors = xmlNewDocNode(doc, ssd, BAD_CAST "Connectors", nullptr);
+      if (c->children)
+        xmlAddPrevSibling(c->children, connectors);
+      else
+        xmlAddChild(c, connectors);
+    }
+    std::set<std::string> declared;
+    for (xmlNode* k : xml::children(connectors))
+      if (auto kn = xml::attr(k, "name")) declared.insert(*kn);
+    for (const auto& v : *it->second) {
+      if (v.causality != Causality::input && v.causality != Causality::output && v.causality != Causality::parameter &&
+          v.causality != Causality::calculatedParameter)
+        continue;
+      if (!declared.insert(v.name).second) continue;
+      xmlNode* k = xmlNewChild(connectors, ssd, BAD_CAST "Connector", nullptr);
+      xmlSetProp(k, BAD_CAST "name", BAD_CAST v.name.c_str());
+      xmlSetProp(k, BAD_CAST "kind", BAD_CAST toString(v.causality));
+      xmlNewChild(k, ssc, BAD_CAST toString(v.type), nullptr);
+    }
+  }
+}
+
+// OMSimulator builds a system only from its own annotation (org.openmodelica, read from the
+// first annotation of the system): a fixed-step master with the scenario's step.
+void addOmsimulatorAnnotation(xmlDoc* doc, xmlNode* system, const Scenario& sc) {
+  xmlNs* ssd = xmlSearchNsByHref(doc, system, BAD_CAST kSsdNamespace);
+  xmlNs* ssc = xmlSearchNsByHref(doc, system, BAD_CAST kSscNamespace);
+  if (!ssc) ssc = xmlNewNs(xmlDocGetRootElement(doc), BAD_CAST kSscNamespace, BAD_CAST "ssc");
+  xmlNs* oms = xmlNewNs(xmlDocGetRootElement(doc),
+                        BAD_CAST "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
+                        BAD_CAST "oms");
+  xmlNode* annotations = child(system, "Annotations");
+  if (!annotations) annotations = xmlNewChild(system, ssd, BAD_CAST "Annotations", nullptr);
+  xmlNode* a = xmlNewDocNode(doc, ssc, BAD_CAST "Annotation", nullptr);
+  if (annotations->children)
+    xmlAddPrevSibling(annotations->children, a);
+  else
+    xmlAddChild(annotations, a);
+  xmlSetProp(a, BAD_CAST "type", BAD_CAST "org.openmodelica");
+  xmlNode* info =
+      xmlNewChild(xmlNewChild(a, oms, BAD_CAST "Annotations", nullptr), oms, BAD_CAST "SimulationInformation", nullptr);
+  xmlNode* master = xmlNewChild(info, oms, BAD_CAST "FixedStepMaster", nullptr);
+  xmlSetProp(master, BAD_CAST "description", BAD_CAST "oms-ma");
+  char step[32];
+  std::snprintf(step, sizeof step, "%.17g", sc.master.stepSize.value_or(1e-3));
+  xmlSetProp(master, BAD_CAST "stepSize", BAD_CAST step);
+}
+
 }  // namespace
 
 void exportSsp(const fs::path& ssd, const ScenarioOptions& options, const fs::path& out) {
@@ -191,6 +255,8 @@ void exportSsp(const fs::path& ssd, const ScenarioOptions& options, const fs::pa
   Resources res;
   pointAtResources(root, fs::absolute(ssd).parent_path(), sc, res);
   dropVectorAnnotation(system);
+  declareConnectors(doc.get(), root, vars);
+  addOmsimulatorAnnotation(doc.get(), system, sc);
   appendConnections(
       doc.get(), system,
       std::vector<Connection>(sc.connections.begin() + static_cast<std::ptrdiff_t>(scalar), sc.connections.end()));

@@ -4,10 +4,13 @@
 #   -DFLEXFLIGHT_FMPY_PATH=<FMPy>/src      (empty: `import fmpy` from the normal python path)
 #   -DFLEXFLIGHT_FMPY_PYTHON=<python3>     (empty: the project's Python3, then /usr/bin/python3)
 #   -DFLEXFLIGHT_FMUCHECK=<fmuCheck.linux64>
+#   -DFLEXFLIGHT_OMSIMULATOR=<OMSimulator>  (each FMU alone, and the pendulum exported as .ssp:
+#                                            OMSimulator's master against flexflight's Jacobi)
 # Tests that cannot run are not added; configure prints why.
 set(FLEXFLIGHT_FMPY_PATH "" CACHE PATH "FMPy source directory (the one holding fmpy/); empty: normal python path")
 set(FLEXFLIGHT_FMPY_PYTHON "" CACHE FILEPATH "Python interpreter for the FMPy tests; empty: auto")
 set(FLEXFLIGHT_FMUCHECK "" CACHE FILEPATH "FMU Compliance Checker executable (fmuCheck.linux64); empty: no fmuCheck tests")
+set(FLEXFLIGHT_OMSIMULATOR "" CACHE FILEPATH "OMSimulator executable; empty: no OMSimulator tests")
 option(FLEXFLIGHT_FMUCHECK_WARNINGS_FAIL "fmuCheck warnings fail the test (errors always do)" ON)
 
 if(NOT TARGET flight_package)
@@ -105,4 +108,34 @@ if(FLEXFLIGHT_FMUCHECK)
   endforeach()
 else()
   message(STATUS "External FMU validators: FLEXFLIGHT_FMUCHECK not set, fmuCheck tests skipped")
+endif()
+
+# --- OMSimulator ----------------------------------------------------------------------------
+if(FLEXFLIGHT_OMSIMULATOR)
+  if(NOT EXISTS ${FLEXFLIGHT_OMSIMULATOR})
+    message(FATAL_ERROR "FLEXFLIGHT_OMSIMULATOR=${FLEXFLIGHT_OMSIMULATOR} does not exist; "
+                        "give the path to the OMSimulator executable or set it empty")
+  endif()
+  message(STATUS "External FMU validators: OMSimulator ${FLEXFLIGHT_OMSIMULATOR}; tests for: ${packaged}, pendulum")
+  set(oms_script ${CMAKE_CURRENT_SOURCE_DIR}/test_omsimulator.py)
+  foreach(n IN LISTS packaged)
+    add_test(NAME external_omsimulator_${n}
+             COMMAND ${Python3_EXECUTABLE} ${oms_script} --omsimulator ${FLEXFLIGHT_OMSIMULATOR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR} --stop-time 0.1 --step-size 0.001 fmu ${fmu_dir}/${n}.fmu
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(external_omsimulator_${n} PROPERTIES
+      REQUIRED_FILES ${fmu_dir}/${n}.fmu LABELS "external;fmi" TIMEOUT 300)
+  endforeach()
+  # The flexible pendulum (structure + flight; no String parameters, which OMSimulator does not
+  # set from an SSP: OMSimulator issue #1518) as an archive of `flexflight export`.
+  if(TARGET flexflight AND "structure" IN_LIST packaged AND "flight" IN_LIST packaged)
+    add_test(NAME external_omsimulator_pendulum_ssp
+             COMMAND ${Python3_EXECUTABLE} ${oms_script} --omsimulator ${FLEXFLIGHT_OMSIMULATOR}
+                     --flexflight $<TARGET_FILE:flexflight> --fmu-dir ${fmu_dir}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/oms_pendulum --stop-time 1.5 --tolerance 5e-8
+                     scenario ${PROJECT_SOURCE_DIR}/examples/pendulum/pendulum.ssd)
+    set_tests_properties(external_omsimulator_pendulum_ssp PROPERTIES LABELS "external;fmi" TIMEOUT 600)
+  endif()
+else()
+  message(STATUS "External FMU validators: FLEXFLIGHT_OMSIMULATOR not set, OMSimulator tests skipped")
 endif()
