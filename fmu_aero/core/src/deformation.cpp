@@ -20,6 +20,23 @@ double distance(const Vec3& a, const Vec3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+// Node adjacency (CSR) of an edge list.
+void adjacency(int n, const std::vector<int>& ei, const std::vector<int>& ej, std::vector<int>& ptr,
+               std::vector<int>& adj) {
+  ptr.assign(n + 1, 0);
+  adj.resize(2 * ei.size());
+  for (std::size_t e = 0; e < ei.size(); ++e) {
+    ++ptr[ei[e] + 1];
+    ++ptr[ej[e] + 1];
+  }
+  for (int i = 0; i < n; ++i) ptr[i + 1] += ptr[i];
+  std::vector<int> fill(ptr.begin(), ptr.end() - 1);
+  for (std::size_t e = 0; e < ei.size(); ++e) {
+    adj[fill[ei[e]]++] = ej[e];
+    adj[fill[ej[e]]++] = ei[e];
+  }
+}
+
 std::string nodeWhere(const Mesh& m, int i) {
   return "node " + std::to_string(m.node_tag[i]) + " at (" + std::to_string(m.x[i][0]) + ", " +
          std::to_string(m.x[i][1]) + ", " + std::to_string(m.x[i][2]) + ")";
@@ -69,27 +86,6 @@ Stiffening stiffeningFromName(const std::string& name) {
   throw ConfigurationError("unknown mesh stiffening '" + name + "' (none, inverse_volume, wall_distance)");
 }
 
-void meshEdges(const Mesh& mesh, std::vector<int>& ei, std::vector<int>& ej) {
-  std::vector<long long> keys;
-  const long long n = mesh.nNodes();
-  for (int c = 0; c < mesh.nCells(); ++c) {
-    const CellTopology& t = topology(mesh.cell_type[c]);
-    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
-    for (int e = 0; e < t.n_edges; ++e) {
-      const int a = cn[t.edge[e][0]], b = cn[t.edge[e][1]];
-      keys.push_back(std::min(a, b) * n + std::max(a, b));
-    }
-  }
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  ei.resize(keys.size());
-  ej.resize(keys.size());
-  for (std::size_t e = 0; e < keys.size(); ++e) {
-    ei[e] = static_cast<int>(keys[e] / n);
-    ej[e] = static_cast<int>(keys[e] % n);
-  }
-}
-
 std::vector<int> markerNodes(const Mesh& mesh, const std::vector<std::string>& markers) {
   std::vector<char> use(mesh.marker_names.size(), 0);
   for (const std::string& name : markers) use[mesh.marker(name)] = 1;
@@ -106,17 +102,8 @@ std::vector<int> markerNodes(const Mesh& mesh, const std::vector<std::string>& m
 std::vector<double> wallDistance(const Mesh& mesh, const std::vector<int>& wall, const std::vector<int>& ei,
                                  const std::vector<int>& ej) {
   const int n = mesh.nNodes();
-  std::vector<int> ptr(n + 1, 0), adj(2 * ei.size());
-  for (std::size_t e = 0; e < ei.size(); ++e) {
-    ++ptr[ei[e] + 1];
-    ++ptr[ej[e] + 1];
-  }
-  for (int i = 0; i < n; ++i) ptr[i + 1] += ptr[i];
-  std::vector<int> fill(ptr.begin(), ptr.end() - 1);
-  for (std::size_t e = 0; e < ei.size(); ++e) {
-    adj[fill[ei[e]]++] = ej[e];
-    adj[fill[ej[e]]++] = ei[e];
-  }
+  std::vector<int> ptr, adj;
+  adjacency(n, ei, ej, ptr, adj);
   // Dijkstra-like sweep where each node carries its nearest wall node (seed) and its distance
   // is the Euclidean distance to that seed: a neighbour adopts the seed if it is nearer.
   std::vector<double> dist(n, 1e300);
@@ -189,7 +176,9 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
       }
     }
 
-  // Springs on the initial grid's edges.
+  // Springs on the initial grid's edges: the mesh's one edge list (topology.hpp), as the dual
+  // mesh's node graph; sorted by (i, j), which the edge look-up below relies on (the dual mesh's
+  // own edge arrays are in colour-group order, and a MeshDeformation needs no DualMesh).
   meshEdges(mesh, ei_, ej_);
   const std::size_t ne = ei_.size();
   k_.resize(ne);
@@ -251,17 +240,8 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
     const int nf = static_cast<int>(F->free_node.size());
     // Every free region must be held by some Dirichlet node (else K_ff is singular).
     {
-      std::vector<int> ptr(n + 1, 0), adj(2 * ne);
-      for (std::size_t e = 0; e < ne; ++e) {
-        ++ptr[ei_[e] + 1];
-        ++ptr[ej_[e] + 1];
-      }
-      for (int i = 0; i < n; ++i) ptr[i + 1] += ptr[i];
-      std::vector<int> fill(ptr.begin(), ptr.end() - 1);
-      for (std::size_t e = 0; e < ne; ++e) {
-        adj[fill[ei_[e]]++] = ej_[e];
-        adj[fill[ej_[e]]++] = ei_[e];
-      }
+      std::vector<int> ptr, adj;
+      adjacency(n, ei_, ej_, ptr, adj);
       std::vector<char> held(n, 0);
       std::vector<int> stack;
       for (int i = 0; i < n; ++i)

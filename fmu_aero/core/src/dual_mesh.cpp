@@ -12,21 +12,14 @@
 namespace flexflight::aero {
 namespace {
 
-// Unique node pairs of all cell edges, CSR by the lower node.
+// Sorted neighbour lists of every node, from the mesh's edge list.
 std::vector<std::vector<int>> nodeGraph(const Mesh& m) {
+  std::vector<int> ei, ej;
+  meshEdges(m, ei, ej);
   std::vector<std::vector<int>> g(m.nNodes());
-  for (int c = 0; c < m.nCells(); ++c) {
-    const CellTopology& t = topology(m.cell_type[c]);
-    const int* cn = &m.cell_nodes[m.cell_ptr[c]];
-    for (int e = 0; e < t.n_edges; ++e) {
-      const int a = cn[t.edge[e][0]], b = cn[t.edge[e][1]];
-      g[a].push_back(b);
-      g[b].push_back(a);
-    }
-  }
-  for (auto& l : g) {
-    std::sort(l.begin(), l.end());
-    l.erase(std::unique(l.begin(), l.end()), l.end());
+  for (std::size_t e = 0; e < ei.size(); ++e) {  // (i, j) sorted: every list comes out sorted
+    g[ei[e]].push_back(ej[e]);
+    g[ej[e]].push_back(ei[e]);
   }
   return g;
 }

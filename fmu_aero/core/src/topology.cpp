@@ -1,5 +1,7 @@
 #include "flexflight/aero/topology.hpp"
 
+#include <algorithm>
+
 namespace flexflight::aero {
 namespace {
 
@@ -53,6 +55,27 @@ const CellTopology& topology(CellType type) {
     case CellType::Hex: return hex;
   }
   return tet;
+}
+
+void meshEdges(const Mesh& mesh, std::vector<int>& ei, std::vector<int>& ej) {
+  std::vector<long long> keys;
+  const long long n = mesh.nNodes();
+  for (int c = 0; c < mesh.nCells(); ++c) {
+    const CellTopology& t = topology(mesh.cell_type[c]);
+    const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
+    for (int e = 0; e < t.n_edges; ++e) {
+      const int a = cn[t.edge[e][0]], b = cn[t.edge[e][1]];
+      keys.push_back(std::min(a, b) * n + std::max(a, b));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  ei.resize(keys.size());
+  ej.resize(keys.size());
+  for (std::size_t e = 0; e < keys.size(); ++e) {
+    ei[e] = static_cast<int>(keys[e] / n);
+    ej[e] = static_cast<int>(keys[e] % n);
+  }
 }
 
 const char* cellTypeName(CellType t) {

@@ -104,7 +104,4 @@ std::vector<int> markerNodes(const Mesh& mesh, const std::vector<std::string>& m
 std::vector<double> wallDistance(const Mesh& mesh, const std::vector<int>& wall, const std::vector<int>& ei,
                                  const std::vector<int>& ej);
 
-/// Edges of the mesh cells (i < j, sorted, unique).
-void meshEdges(const Mesh& mesh, std::vector<int>& ei, std::vector<int>& ej);
-
 }  // namespace flexflight::aero

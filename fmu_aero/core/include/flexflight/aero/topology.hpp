@@ -1,6 +1,8 @@
 #pragma once
 // Reference topology of the cell shapes in Gmsh node ordering: faces listed with outward
 // orientation (counter-clockwise seen from outside), edges derived from the faces.
+#include <vector>
+
 #include "flexflight/aero/mesh.hpp"
 
 namespace flexflight::aero {
@@ -19,5 +21,9 @@ struct CellTopology {
 };
 
 const CellTopology& topology(CellType t);
+
+/// Edges of the mesh cells (i < j, sorted by (i, j), unique): the one edge list of the mesh
+/// (the dual mesh's edges and node graph, the spring network of the mesh deformation).
+void meshEdges(const Mesh& mesh, std::vector<int>& ei, std::vector<int>& ej);
 
 }  // namespace flexflight::aero
