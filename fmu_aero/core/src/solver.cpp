@@ -128,11 +128,29 @@ ImplicitSystem Solver::implicitSystem(double cfl, double c_volume) const {
 }
 
 void Solver::setBoundary(const std::string& marker, BoundaryKind kind) {
-  bc_[geom_.mesh().marker(marker)] = makeBoundaryCondition(kind);
+  setBoundary(marker, makeBoundaryCondition(kind));
+}
+
+void Solver::setBoundary(const std::string& marker, std::unique_ptr<BoundaryCondition> bc) {
+  if (!bc) throw ConfigurationError("setBoundary: no boundary condition given for marker '" + marker + "'");
+  bc_[geom_.mesh().marker(marker)] = std::move(bc);
   bc_view_.resize(bc_.size());
   for (std::size_t m = 0; m < bc_.size(); ++m) bc_view_[m] = bc_[m].get();
   any_strong_ = false;
   for (const auto& b : bc_) any_strong_ = any_strong_ || (b && b->hasStrongRows());
+}
+
+void Solver::setPartition(Partition part, std::shared_ptr<const Communicator> comm) {
+  const int n = geom_.nNodes();
+  if (part.n_nodes != n || part.n_owned < 0 || part.n_owned > n ||
+      (!part.local_to_global.empty() && static_cast<int>(part.local_to_global.size()) != n))
+    throw ConfigurationError(
+        "setPartition: " + std::to_string(part.n_owned) + " owned of " + std::to_string(part.n_nodes) + " nodes with " +
+        std::to_string(part.local_to_global.size()) + " global numbers, for a solver of " + std::to_string(n) +
+        " nodes (need n_nodes = " + std::to_string(n) + ", 0 <= n_owned <= n_nodes, one global number per node)");
+  if (!comm) throw ConfigurationError("setPartition: no communicator given");
+  part_ = std::move(part);
+  comm_ = std::move(comm);
 }
 
 void Solver::initializeFreeStream() {

@@ -89,7 +89,8 @@ add_executable(aero_flow_tests
   test_rest.cpp
   test_mms.cpp)
 add_executable(aero_ale_tests
-  test_ale.cpp)
+  test_ale.cpp
+  test_partition.cpp)
 # The block-implicit solver on flows (issue 11).
 add_executable(aero_implicit_tests
   test_implicit.cpp)

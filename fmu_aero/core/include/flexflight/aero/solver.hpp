@@ -120,6 +120,12 @@ class Solver {
   Solver(Mesh mesh, const SolverOptions& opt, const FreeStream& inf);
 
   void setBoundary(const std::string& marker, BoundaryKind kind);
+  /// The same with a condition object of one's own (e.g. one with strong rows).
+  void setBoundary(const std::string& marker, std::unique_ptr<BoundaryCondition> bc);
+  /// This rank's share of a distributed mesh (nodes in the solver's numbering: [0, n_owned)
+  /// owned, the rest halo copies) and the communicator its exchanges and reductions go through
+  /// (parallel.hpp). Serial by default.
+  void setPartition(Partition part, std::shared_ptr<const Communicator> comm);
   /// A changing flight condition: the far-field and inflow states, AUSM+-up's reference Mach
   /// number and the limiter's reference values follow (the state is not touched).
   void setFreeStream(const FreeStream& inf);
