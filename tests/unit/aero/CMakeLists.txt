@@ -36,6 +36,11 @@ aero_mesh(hybrid_bin hybrid.geo BINARY)
 aero_mesh(wedge wedge.geo)
 aero_mesh(wedge_coarse wedge.geo -setnumber h 0.05)
 aero_mesh(airfoil airfoil.geo -setnumber ha 0.02 -setnumber hf 0.08)
+aero_mesh(airfoil_thin airfoil.geo -setnumber ha 0.02 -setnumber hf 0.08 -setnumber tau 0.0075)
+option(FLEXFLIGHT_AERO_PITCHING_FINE "opt-in pitching section on the refined grid (minutes)" OFF)
+if(FLEXFLIGHT_AERO_PITCHING_FINE)
+  aero_mesh(airfoil_thin_fine airfoil.geo -setnumber ha 0.01 -setnumber hf 0.04 -setnumber tau 0.0075)
+endif()
 aero_mesh(bump_1 bump.geo -setnumber h 0.1)
 aero_mesh(bump_2 bump.geo -setnumber h 0.0707)
 aero_mesh(bump_3 bump.geo -setnumber h 0.05)
@@ -107,6 +112,7 @@ foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_implicit_tests aer
   target_link_libraries(${t} PRIVATE flexflight_aero_core GTest::gtest_main)
   target_compile_definitions(${t} PRIVATE AERO_MESH_DIR="${AERO_MESH_DIR}" AERO_GEO_DIR="${AERO_GEO_DIR}"
                              $<$<BOOL:${FLEXFLIGHT_AERO_MMS_FINE}>:AERO_MMS_FINE>
+                             $<$<BOOL:${FLEXFLIGHT_AERO_PITCHING_FINE}>:AERO_PITCHING_FINE>
                              $<$<BOOL:${FLEXFLIGHT_AERO_IMPLICIT_LONG}>:AERO_IMPLICIT_LONG>)
   if(t STREQUAL aero_pitching_tests)
     gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "aero;validation")

@@ -62,8 +62,13 @@ Coefficients flatPlateTheory(double k) {
   return {L / (q * kChord), M / (q * kChord * kChord)};
 }
 
-Solver airfoil() {
+// Inner iterations of the dual-time steps: LU-SGS, 40 per step (about one decade at k = 0.1), or
+// the block-implicit solver converged five decades (about 25 per step).
+enum class Inner { LuSgs, Converged };
+
+Solver airfoil(const std::string& mesh = "airfoil.msh", Inner inner = Inner::LuSgs) {
   SolverOptions opt;
+  if (inner == Inner::Converged) opt.linear_solver = LinearSolverKind::BlockImplicit;
   opt.cfl = 5;
   opt.cfl_max = 500;
   opt.cfl_growth = 1.2;
@@ -72,7 +77,7 @@ Solver airfoil() {
   inf.rho = 1;
   inf.p = 1 / 1.4;
   inf.V = {kU, 0, 0};
-  Solver s(readGmsh(meshPath("airfoil.msh")), opt, inf);
+  Solver s(readGmsh(meshPath(mesh)), opt, inf);
   s.setBoundary("inflow", BoundaryKind::SupersonicInflow);
   s.setBoundary("outflow", BoundaryKind::SupersonicOutflow);
   s.setBoundary("farfield", BoundaryKind::FarField);
@@ -89,8 +94,8 @@ std::pair<double, double> liftAndMoment(const Solver& s) {
 }
 
 // Steady lift and moment slopes of the section (Euler, same mesh) at the amplitude's incidence.
-Coefficients steadySlopes() {
-  Solver s = airfoil();
+Coefficients steadySlopes(const std::string& mesh = "airfoil.msh") {
+  Solver s = airfoil(mesh);
   std::vector<double> x = s.geometry().x();
   const RigidTransform T = RigidTransform::about({kPivot, 0, 0}, {0, 0, 1}, -kAmplitude);
   for (std::size_t i = 0; i < x.size() / 3; ++i) {
@@ -105,8 +110,9 @@ Coefficients steadySlopes() {
 
 // First harmonic of lift and moment per unit pitch, alpha = alpha_0 sin(omega t) from the steady
 // solution at zero incidence, `per` steps per period, fitted over the last period.
-Coefficients pitchingRun(double k, double periods, int per) {
-  Solver s = airfoil();
+Coefficients pitchingRun(double k, double periods, int per, const std::string& mesh = "airfoil.msh",
+                         Inner inner_solver = Inner::LuSgs) {
+  Solver s = airfoil(mesh, inner_solver);
   const auto st = s.solveSteady(500, 5);
   EXPECT_TRUE(st.converged);
   const double omega = k * kU / (0.5 * kChord), T = 2 * M_PI / omega;
@@ -120,7 +126,7 @@ Coefficients pitchingRun(double k, double periods, int per) {
     const double t = n * dt, alpha = kAmplitude * std::sin(omega * t);
     // Nose up = clockwise about +z (x downstream, y up).
     s.setNextRigidTransform(RigidTransform::about({kPivot, 0, 0}, {0, 0, 1}, -alpha));
-    const auto r = s.step(dt, 40, 4);
+    const auto r = inner_solver == Inner::Converged ? s.step(dt, 40, 5) : s.step(dt, 40, 4);
     inner += r.inner;
     worst = std::max(worst, r.residual / r.residual0);
     if (n > n_steps - per) {
@@ -140,9 +146,11 @@ double phaseDeg(cplx z) {
   return std::arg(z) * 180 / M_PI;
 }
 
-// Lift against the theory; the moment's unsteady part too when `moment` (see the k = 0.1 test).
-void compare(double k, double periods, bool moment) {
-  const Coefficients th = flatPlateTheory(k), cfd = pitchingRun(k, periods, 40), st = steadySlopes();
+// Lift against the theory, and the moment's unsteady part: its amplitude when `moment`, its phase
+// too when `moment_phase` (see the k = 0.1 tests).
+void compare(double k, double periods, bool moment, bool moment_phase = true, const std::string& mesh = "airfoil.msh",
+             Inner inner = Inner::LuSgs) {
+  const Coefficients th = flatPlateTheory(k), cfd = pitchingRun(k, periods, 40, mesh, inner), st = steadySlopes(mesh);
   // Busemann's second-order thickness term moves the steady centre of pressure of the 3 % section
   // (in-phase moment 4 C2 tau / 3 per unit pitch about mid-chord; lift unchanged to that order).
   const double beta2 = kMach * kMach - 1;
@@ -165,7 +173,9 @@ void compare(double k, double periods, bool moment) {
   EXPECT_NEAR(phaseDeg(cfd.CL / th.CL), 0.0, 3.0);
   if (!moment) return;
   EXPECT_NEAR(std::abs(dcfd) / std::abs(dth), 1.0, 0.05);
-  EXPECT_NEAR(phaseDeg(dcfd / dth), 0.0, 3.0);
+  if (moment_phase) {
+    EXPECT_NEAR(phaseDeg(dcfd / dth), 0.0, 3.0);
+  }
 }
 }  // namespace
 
@@ -180,12 +190,36 @@ TEST(AeroPitching, FlatPlateTheoryAtK05) {
 }
 
 // At k = 0.1 the flat plate's unsteady moment about mid-chord is small (0.026 per radian, mostly
-// pitch damping) and the 3 % section's is not that of a plate: Euler gives 0.018 at -61 deg
-// (docs/theory.md). The moment is printed, not asserted, until a thickness-consistent reference
-// (second-order theory) is in the test.
+// pitch damping, -84 deg) and lags the motion by the flow's convection over the chord: 40 LU-SGS
+// inner iterations (one decade) leave the flow behind the grid and give 0.018 at -61 deg; the
+// inner iterations are converged here. The 3 % section's moment then has the plate's amplitude but
+// leads it by 8 deg, a thickness effect (the 0.75 % section below: 2.5 deg, and the difference
+// scales with the thickness; docs/theory.md): the phase is asserted on the thin section.
 TEST(AeroPitching, FlatPlateTheoryAtK01) {
-  compare(0.1, 1.5, false);
+  compare(0.1, 1.25, true, false, "airfoil.msh", Inner::Converged);
 }
+
+TEST(AeroPitching, ThinSectionMomentAtK01) {
+  compare(0.1, 1.25, true, true, "airfoil_thin.msh", Inner::Converged);
+}
+
+#ifdef AERO_PITCHING_FINE
+// Opt-in (-DFLEXFLIGHT_AERO_PITCHING_FINE=ON, about two CPU minutes): the thin section on the grid
+// refined twice (airfoil spacing 0.01, far field 0.04) comes closer to the plate.
+TEST(AeroPitching, ThinSectionMomentAtK01FineGrid) {
+  const Coefficients th = flatPlateTheory(0.1),
+                     cfd = pitchingRun(0.1, 1.25, 40, "airfoil_thin_fine.msh", Inner::Converged),
+                     st = steadySlopes("airfoil_thin_fine.msh");
+  const cplx dth = th.CM - flatPlateTheory(1e-6).CM, dcfd = cfd.CM - st.CM;
+  std::printf("fine grid, 0.75 %% section, k = 0.1: CL %.2f %%, %.2f deg; unsteady CM %.2f %%, %.2f deg\n",
+              100 * (std::abs(cfd.CL) / std::abs(th.CL) - 1), phaseDeg(cfd.CL / th.CL),
+              100 * (std::abs(dcfd) / std::abs(dth) - 1), phaseDeg(dcfd / dth));
+  EXPECT_NEAR(std::abs(cfd.CL) / std::abs(th.CL), 1.0, 0.02);
+  EXPECT_NEAR(phaseDeg(cfd.CL / th.CL), 0.0, 1.0);
+  EXPECT_NEAR(std::abs(dcfd) / std::abs(dth), 1.0, 0.03);
+  EXPECT_NEAR(phaseDeg(dcfd / dth), 0.0, 2.0);
+}
+#endif
 
 TEST(AeroPitching, QuasiSteadyLiftSlopeAtK001) {
   const Coefficients st = steadySlopes();

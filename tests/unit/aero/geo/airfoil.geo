@@ -1,6 +1,7 @@
 // Thin symmetric biconvex airfoil (3 % thick, parabolic arcs y = +-2 tau x (1 - x), chord 1,
 // leading edge at the origin) in a small supersonic domain; one layer of prisms in z (symmetry
 // planes), so the flow is two-dimensional. -setnumber ha <airfoil size> -setnumber hf <far size>
+// -setnumber tau <thickness ratio> (default 0.03)
 If (!Exists(ha))
   ha = 0.01;
 EndIf
@@ -8,7 +9,9 @@ If (!Exists(hf))
   hf = 0.06;
 EndIf
 SetFactory("Built-in");
-tau = 0.03;
+If (!Exists(tau))
+  tau = 0.03;
+EndIf
 N = Round(1 / ha);
 Point(1) = {0, 0, 0, ha};
 Point(2) = {1, 0, 0, ha};
