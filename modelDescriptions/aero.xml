@@ -476,7 +476,7 @@
     <ScalarVariable name="residual_drop" valueReference="149" causality="output" variability="continuous" description="decades the residual fell in the last step's inner iterations (0 for piston)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="min_cell_quality" valueReference="150" causality="output" variability="continuous" description="worst cell quality of the current mesh (1 for piston: the mesh does not move)">
+    <ScalarVariable name="min_cell_quality" valueReference="150" causality="output" variability="continuous" description="euler: (180 deg - largest cell dihedral angle) of the deformed grid over that of the initial mesh (1: as the initial mesh, 0: a flat cell); 1 for piston">
       <Real/>
     </ScalarVariable>
   </ModelVariables>

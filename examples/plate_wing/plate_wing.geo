@@ -4,9 +4,11 @@
 // Geometry frame: x from the leading edge to the trailing edge, y along the span (right wing),
 // z up; the body frame is then geometry.axes = "-x +y -z" (docs/conventions.md).
 // Markers: wall, farfield, symmetry.   gmsh -3 plate_wing.geo -format msh41 -o plate_wing.msh
+// -setnumber flap 1: the rear half of the section (x > c/2, hinged at the ridge) is marker "flap".
 SetFactory("OpenCASCADE");
 If (!Exists(hb)) hb = 0.05; EndIf
 If (!Exists(hf)) hf = 0.4; EndIf
+If (!Exists(flap)) flap = 0; EndIf
 c = 0.3; span = 1.0; t = 0.04 * c;
 xmin = -0.6; xmax = 1.2; ymax = 1.6; zmin = -0.8; zmax = 0.8;
 Box(1) = {xmin, 0, zmin, xmax - xmin, ymax, zmax - zmin};
@@ -23,7 +25,15 @@ ssym[] -= sbody[];
 sfar[] = sall[];
 sfar[] -= ssym[];
 sfar[] -= sbody[];
-Physical Surface("wall") = sbody[];
+If (flap)
+  sflap[] = Surface In BoundingBox{c / 2 - eps, -eps, -t, c + eps, span + eps, t};
+  swing[] = sbody[];
+  swing[] -= sflap[];
+  Physical Surface("wall") = swing[];
+  Physical Surface("flap") = sflap[];
+Else
+  Physical Surface("wall") = sbody[];
+EndIf
 Physical Surface("symmetry") = ssym[];
 Physical Surface("farfield") = sfar[];
 Physical Volume("fluid") = {3};

@@ -138,7 +138,7 @@ out("Mach", None, "Mach number of the air relative to O_b")
 out("q_dyn", "Pa", "dynamic pressure of the air relative to O_b")
 out("inner_iterations", None, "inner iterations of the last step (0 for piston)", typ="Integer", variability="discrete")
 out("residual_drop", None, "decades the residual fell in the last step's inner iterations (0 for piston)")
-out("min_cell_quality", None, "worst cell quality of the current mesh (1 for piston: the mesh does not move)")
+out("min_cell_quality", None, "euler: (180 deg - largest cell dihedral angle) of the deformed grid over that of the initial mesh (1: as the initial mesh, 0: a flat cell); 1 for piston")
 
 
 HEADER = [

@@ -20,15 +20,22 @@ ControlSurface::ControlSurface(const Mesh& mesh, const std::string& marker, cons
   for (int i : nodes_) x0_.push_back(mesh.x[i]);
 }
 
-void ControlSurface::addDisplacement(double delta, std::vector<Vec3>& d) const {
+Vec3 ControlSurface::displacement(double delta, std::size_t k) const {
   const double c = std::cos(delta), s = std::sin(delta);
+  const Vec3 r{x0_[k][0] - p_[0], x0_[k][1] - p_[1], x0_[k][2] - p_[2]};
+  const Vec3 axr{a_[1] * r[2] - a_[2] * r[1], a_[2] * r[0] - a_[0] * r[2], a_[0] * r[1] - a_[1] * r[0]};
+  const double ar = a_[0] * r[0] + a_[1] * r[1] + a_[2] * r[2];
+  // R r - r = (cos - 1) r + sin a x r + (1 - cos)(a.r) a
+  Vec3 d;
+  for (int q = 0; q < 3; ++q) d[q] = (c - 1) * r[q] + s * axr[q] + (1 - c) * ar * a_[q];
+  return d;
+}
+
+void ControlSurface::addDisplacement(double delta, std::vector<Vec3>& d) const {
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const Vec3 r{x0_[k][0] - p_[0], x0_[k][1] - p_[1], x0_[k][2] - p_[2]};
-    const Vec3 axr{a_[1] * r[2] - a_[2] * r[1], a_[2] * r[0] - a_[0] * r[2], a_[0] * r[1] - a_[1] * r[0]};
-    const double ar = a_[0] * r[0] + a_[1] * r[1] + a_[2] * r[2];
-    // R r - r = (cos - 1) r + sin a x r + (1 - cos)(a.r) a
+    const Vec3 dk = displacement(delta, k);
     Vec3& di = d[nodes_[k]];
-    for (int q = 0; q < 3; ++q) di[q] += (c - 1) * r[q] + s * axr[q] + (1 - c) * ar * a_[q];
+    for (int q = 0; q < 3; ++q) di[q] += dk[q];
   }
 }
 

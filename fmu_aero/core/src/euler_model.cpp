@@ -2,6 +2,7 @@
 // initialization, dual-time steps, loads on the wall, FMU state and restart files.
 #include "flexflight/aero/euler_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -48,11 +49,14 @@ EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullpt
   const EulerOptions& e = cfg.euler;
   if (e.linear_solver != "lusgs")
     throw ConfigurationError("parameter 'numerics.linear_solver' = '" + e.linear_solver + "' is unknown; use lusgs");
-  if (e.order != 1 && e.order != 2) throw ConfigurationError("parameter 'numerics.order' = " + std::to_string(e.order) + " must be 1 or 2");
-  if (e.threads < 1) throw ConfigurationError("parameter 'numerics.threads' = " + std::to_string(e.threads) + " must be >= 1");
+  if (e.order != 1 && e.order != 2)
+    throw ConfigurationError("parameter 'numerics.order' = " + std::to_string(e.order) + " must be 1 or 2");
+  if (e.threads < 1)
+    throw ConfigurationError("parameter 'numerics.threads' = " + std::to_string(e.threads) + " must be >= 1");
   if (e.max_inner < 1) throw ConfigurationError("parameter 'numerics.max_inner_iterations' must be >= 1");
   if (e.steady_iterations < 0) throw ConfigurationError("parameter 'numerics.steady_iterations' must be >= 0");
-  if (!(e.cfl > 0) || !(e.cfl_inner > 0)) throw ConfigurationError("parameters 'numerics.cfl' and 'numerics.cfl_inner' must be > 0");
+  if (!(e.cfl > 0) || !(e.cfl_inner > 0))
+    throw ConfigurationError("parameters 'numerics.cfl' and 'numerics.cfl_inner' must be > 0");
   if (!(e.residual_drop > 0) || !(e.steady_residual_drop > 0))
     throw ConfigurationError("parameters 'numerics.residual_drop' and 'numerics.steady_residual_drop' must be > 0");
   try {
@@ -79,9 +83,12 @@ EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullpt
   assign(wall_markers_, "markers.wall", 0);
   for (std::size_t m = 0; m < kind.size(); ++m) {
     if (kind[m] < 0)
-      throw ConfigurationError("mesh '" + mesh_.source + "': marker '" + mesh_.marker_names[m] +
-                               "' has no boundary condition; list it in markers.wall, markers.farfield or markers.symmetry");
-    kinds_.push_back(kind[m] == 0 ? BoundaryKind::SlipWall : kind[m] == 1 ? BoundaryKind::FarField : BoundaryKind::Symmetry);
+      throw ConfigurationError(
+          "mesh '" + mesh_.source + "': marker '" + mesh_.marker_names[m] +
+          "' has no boundary condition; list it in markers.wall, markers.farfield or markers.symmetry");
+    kinds_.push_back(kind[m] == 0   ? BoundaryKind::SlipWall
+                     : kind[m] == 1 ? BoundaryKind::FarField
+                                    : BoundaryKind::Symmetry);
   }
 }
 
@@ -118,15 +125,78 @@ void EulerModel::prepare(const AeroInputs& in) {
   for (std::size_t m = 0; m < kinds_.size(); ++m) solver_->setBoundary(mesh_.marker_names[m], kinds_[m]);
   // The wall of the solver's (renumbered) mesh, so that wall node i is solver node meshNode(i).
   wall_ = std::make_shared<const Wall>(solver_->mesh(), cfg_.wall);
+  const Mesh& mesh = solver_->mesh();
+  deform_.reset();
+  bool controls = false;
+  for (const ControlSpec& c : cfg_.wall.controls) controls = controls || !c.marker.empty();
+  // Walls (and control surfaces) move, symmetry planes slide, the far field stays.
+  if (wall_->nModes() > 0 || controls) {
+    try {
+      deform_ = std::make_unique<MeshDeformation>(mesh, wall_markers_, cfg_.symmetry_markers);
+    } catch (const std::exception& x) {
+      throw ConfigurationError(std::string("euler: mesh deformation: ") + x.what());
+    }
+  }
+  const MeshQuality q0 = meshQuality(mesh, mesh.x);
+  flat0_ = M_PI - q0.max_dihedral;
   T0_ = placement(in);
-  const std::vector<Vec3>& x = solver_->mesh().x;
+  std::vector<Vec3> x = mesh.x;
+  quality_ = 1.0;
+  if (deform_) {
+    try {
+      x = deformedGrid(in, quality_);
+    } catch (const StepFailure& e) {
+      throw ConfigurationError(std::string("euler: the initial eta and delta deform the grid too much: ") + e.what());
+    }
+  }
+  quality0_ = quality_;
+  solver_->setNodePositions(placed(x, in));
+  solver_->initializeFreeStream();
+}
+
+bool EulerModel::initialShape(const AeroInputs& in) const {
+  return in.eta == initial_.eta && in.delta == initial_.delta;
+}
+
+std::vector<Vec3> EulerModel::deformedGrid(const AeroInputs& in, double& quality) const {
+  const Mesh& mesh = solver_->mesh();
+  if (!deform_) {
+    quality = 1.0;
+    return mesh.x;
+  }
+  // The wall displacement in body axes, by the Wall both models share; geometry frame by A^T.
+  const std::vector<Vec3> d_body = wall_->displacement(in.eta, in.delta);
+  const Eigen::Matrix3d At = wall_->frame().A.transpose();
+  std::vector<Vec3> d(mesh.nNodes(), Vec3{0, 0, 0});
+  for (int i = 0; i < wall_->nNodes(); ++i) {
+    const Eigen::Vector3d g = At * Eigen::Vector3d(d_body[i][0], d_body[i][1], d_body[i][2]);
+    d[wall_->meshNode(i)] = {g(0), g(1), g(2)};
+  }
+  std::vector<Vec3> x = deform_->positions(d);
+  MeshQuality q;
+  try {
+    q = checkMeshQuality(mesh, x);
+  } catch (const StepFailure& e) {
+    // Say which inputs did it: the importer retries with a smaller step or deflection.
+    std::string what;
+    for (std::size_t k = 0; k < in.delta.size(); ++k)
+      if (in.delta[k] != 0) what += " delta[" + std::to_string(k + 1) + "] = " + std::to_string(in.delta[k]) + " rad,";
+    double eta_max = 0;
+    for (double v : in.eta) eta_max = std::max(eta_max, std::fabs(v));
+    throw StepFailure(std::string(e.what()) + " (inputs:" + what + " max |eta| = " + std::to_string(eta_max) + ")");
+  }
+  quality = (M_PI - q.max_dihedral) / flat0_;
+  return x;
+}
+
+std::vector<double> EulerModel::placed(const std::vector<Vec3>& x, const AeroInputs& in) const {
+  const RigidTransform T = placement(in);
   std::vector<double> xg(3 * x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const Vec3 y = T0_.apply(x[i]);
+    const Vec3 y = T.apply(x[i]);
     for (int k = 0; k < 3; ++k) xg[3 * i + k] = y[k];
   }
-  solver_->setNodePositions(xg);
-  solver_->initializeFreeStream();
+  return xg;
 }
 
 AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
@@ -158,8 +228,9 @@ AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
     last_inner_ = r.iterations;
     last_drop_ = r.residual > 0 && r.residual0 > 0 ? std::log10(r.residual0 / r.residual) : 0.0;
     if (!r.converged)
-      warn("euler: the steady initialization stopped after " + std::to_string(r.iterations) + " iterations with a residual drop of " +
-           std::to_string(last_drop_) + " decades (asked " + std::to_string(e.steady_residual_drop) + ")");
+      warn("euler: the steady initialization stopped after " + std::to_string(r.iterations) +
+           " iterations with a residual drop of " + std::to_string(last_drop_) + " decades (asked " +
+           std::to_string(e.steady_residual_drop) + ")");
   }
   // From here on the grid moves through the air: Galilean shift of the state by the body's
   // velocity, and the free stream becomes the wind (the same flow seen from G).
@@ -183,29 +254,31 @@ AeroOutputs EulerModel::initialize(double t0, const AeroInputs& in) {
   return outputs();
 }
 
-void EulerModel::checkRigidWall(const AeroInputs& in) const {
-  if (in.eta != initial_.eta || in.eta_dot != initial_.eta_dot || in.delta != initial_.delta)
-    throw ConfigurationError(
-        "model 'euler': eta, eta_dot or delta changed since initialization, but the CFD grid does not deform yet "
-        "(rigid motion only); use model = piston for a flexible wall or moving control surfaces");
-}
-
 AeroOutputs EulerModel::step(double t, double dt, const AeroInputs& in) {
-  checkRigidWall(in);
   const EulerOptions& e = cfg_.euler;
-  // The grid at t + dt: the rigid placement relative to the reference grid (placed at T0).
-  const RigidTransform T = placement(in);
-  const Eigen::Matrix3d R = matrix(T) * matrix(T0_).transpose();
-  const Eigen::Vector3d t0(T0_.t[0], T0_.t[1], T0_.t[2]);
-  solver_->setNextRigidTransform(transform(R, Eigen::Vector3d(T.t[0], T.t[1], T.t[2]) - R * t0));
+  const std::string when = " (step from t = " + std::to_string(t) + " s, dt = " + std::to_string(dt) + " s)";
+  double quality = quality_;
   Solver::StepResult r;
   try {
+    if (initialShape(in)) {
+      // The wall keeps its initial shape: the grid at t + dt is a rigid placement of the
+      // reference grid (placed at T0), metrics rotated rather than recomputed.
+      const RigidTransform T = placement(in);
+      const Eigen::Matrix3d R = matrix(T) * matrix(T0_).transpose();
+      const Eigen::Vector3d t0(T0_.t[0], T0_.t[1], T0_.t[2]);
+      solver_->setNextRigidTransform(transform(R, Eigen::Vector3d(T.t[0], T.t[1], T.t[2]) - R * t0));
+    } else {
+      // Deform (and check) before the solver is touched, then place the deformed grid.
+      const std::vector<Vec3> x = deformedGrid(in, quality);
+      solver_->setNextPositions(placed(x, in));
+    }
     r = solver_->step(dt, e.max_inner, e.residual_drop);
   } catch (const StepFailure& x) {
-    // The solver kept the state and grid of before the step.
-    throw StepFailure(std::string("euler: ") + x.what() + " (step from t = " + std::to_string(t) + " s, dt = " + std::to_string(dt) + " s)");
+    // The solver kept the state and grid of before the step (or was not touched).
+    throw StepFailure(std::string("euler: ") + x.what() + when);
   }
   current_ = in;
+  quality_ = initialShape(in) ? quality0_ : quality;
   last_inner_ = r.inner;
   last_drop_ = r.residual > 0 ? std::log10(r.residual0 / r.residual) : e.residual_drop;
   ++steps_;
@@ -229,10 +302,13 @@ AeroOutputs EulerModel::outputs() const {
   AeroOutputs o = summarize(wallState(current_), nodalForces(), current_);
   o.inner_iterations = last_inner_;
   o.residual_drop = last_drop_;
+  o.min_cell_quality = quality_;
   return o;
 }
 
-AeroOutputs EulerModel::evaluate(const AeroInputs&) const { return outputs(); }
+AeroOutputs EulerModel::evaluate(const AeroInputs&) const {
+  return outputs();
+}
 
 std::vector<std::uint8_t> EulerModel::saveState() const {
   ByteWriter w;
@@ -242,6 +318,7 @@ std::vector<std::uint8_t> EulerModel::saveState() const {
   w.put(last_inner_);
   w.put(last_drop_);
   w.put(steps_);
+  w.put(quality_);
   return w.bytes();
 }
 
@@ -250,7 +327,9 @@ void EulerModel::loadState(const std::vector<std::uint8_t>& bytes) {
   const AeroInputs first = getInputs(r);
   const AeroInputs now = getInputs(r);
   // A fresh instance, or one initialized for other inputs: place the reference grid as then.
-  if (!solver_ || first.R != initial_.R || first.euler != initial_.euler || first.V_c != initial_.V_c) prepare(first);
+  if (!solver_ || first.R != initial_.R || first.euler != initial_.euler || first.V_c != initial_.V_c ||
+      first.eta != initial_.eta || first.delta != initial_.delta)
+    prepare(first);
   initial_ = first;
   current_ = now;
   try {
@@ -265,6 +344,7 @@ void EulerModel::loadState(const std::vector<std::uint8_t>& bytes) {
   r.get(last_inner_);
   r.get(last_drop_);
   r.get(steps_);
+  r.get(quality_);
 }
 
 void EulerModel::writeRestart(const std::string& path) const {

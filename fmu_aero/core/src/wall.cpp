@@ -72,7 +72,6 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(geometryFrame(spec.o
     is_wall[control_marker[k]] = 1;  // a control surface carries loads: it is wall
   }
   wall_of_mesh_.assign(mesh.nNodes(), -1);
-  std::vector<std::vector<char>> in_control(spec.controls.size());
   for (int f = 0; f < mesh.nFaces(); ++f) {
     if (!is_wall[mesh.face_marker[f]]) continue;
     for (int k = mesh.face_ptr[f]; k < mesh.face_ptr[f + 1]; ++k) {
@@ -101,25 +100,15 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(geometryFrame(spec.o
                              " m across (bounding-box diagonal) but c_ref = " + fmt(spec.c_ref) + " m (ratio " +
                              fmt(ratio) + "): is the mesh in millimetres? Meshes are in metres (docs/conventions.md)");
   for (std::size_t k = 0; k < spec.controls.size(); ++k) {
-    Control c;
-    c.hinge = frame_.point(ev(spec.controls[k].hinge));
-    const Eigen::Vector3d axis = ev(spec.controls[k].axis);
-    if (control_marker[k] >= 0 && !(axis.norm() > 0))
+    const ControlSpec& c = spec.controls[k];
+    if (control_marker[k] < 0) {
+      controls_.emplace_back();
+      continue;
+    }
+    if (!(ev(c.axis).norm() > 0))
       throw ConfigurationError("parameter 'control[" + std::to_string(k + 1) +
                                "].axis' is zero: give the hinge direction");
-    c.axis = axis.norm() > 0 ? Eigen::Vector3d(frame_.A * axis.normalized()) : Eigen::Vector3d::UnitY();
-    if (control_marker[k] >= 0) {
-      std::vector<char> seen(x0_.size(), 0);
-      for (int f = 0; f < mesh.nFaces(); ++f) {
-        if (mesh.face_marker[f] != control_marker[k]) continue;
-        for (int j = mesh.face_ptr[f]; j < mesh.face_ptr[f + 1]; ++j) {
-          const int w = wall_of_mesh_[mesh.face_nodes[j]];
-          if (!seen[w]) c.nodes.push_back(w);
-          seen[w] = 1;
-        }
-      }
-    }
-    controls_.push_back(std::move(c));
+    controls_.emplace_back(ControlSurface(mesh, c.marker, c.hinge, c.axis));
   }
   transferModes(spec);
 }
@@ -211,27 +200,39 @@ void Wall::transferSpline(const WallSpec& spec, const modal::ModalModel& mm) {
   }
 }
 
+std::vector<Vec3> Wall::displacement(const std::vector<double>& eta, const std::vector<double>& delta) const {
+  const int n = nNodes();
+  const int m = nModes();
+  std::vector<Vec3> d(n, Vec3{0, 0, 0});
+  for (std::size_t k = 0; k < controls_.size() && k < delta.size(); ++k) {
+    if (!controls_[k] || delta[k] == 0.0) continue;
+    const ControlSurface& c = *controls_[k];
+    // The rotation is in the geometry frame of the mesh; body axes by A (a rotation, det +1).
+    for (std::size_t j = 0; j < c.nodes().size(); ++j) {
+      const Eigen::Vector3d dj = frame_.A * ev(c.displacement(delta[k], j));
+      Vec3& di = d[wall_of_mesh_[c.nodes()[j]]];
+      for (int q = 0; q < 3; ++q) di[q] += dj(q);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < m; ++k)
+      for (int q = 0; q < 3; ++q) d[i][q] += phi_(3 * i + q, k) * eta[k];
+  return d;
+}
+
 WallState Wall::state(const Vec3& V_air, const Vec3& omega, const std::vector<double>& eta,
                       const std::vector<double>& eta_dot, const std::vector<double>& delta) const {
   const int n = nNodes();
   const int m = nModes();
+  const std::vector<Vec3> d = displacement(eta, delta);
   WallState s;
-  s.x = x0_;
-  s.v.assign(n, V_air);
-  for (std::size_t k = 0; k < controls_.size() && k < delta.size(); ++k) {
-    const Control& c = controls_[k];
-    if (c.nodes.empty() || delta[k] == 0.0) continue;
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(delta[k], c.axis).toRotationMatrix();
-    for (int i : c.nodes) s.x[i] = av(c.hinge + R * (ev(x0_[i]) - c.hinge));
-  }
+  s.x.resize(n);
+  s.v.resize(n);
   const Eigen::Vector3d w = ev(omega);
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d d = Eigen::Vector3d::Zero(), dv = Eigen::Vector3d::Zero();
-    for (int k = 0; k < m; ++k) {
-      d += phi_.block<3, 1>(3 * i, k) * eta[k];
-      dv += phi_.block<3, 1>(3 * i, k) * eta_dot[k];
-    }
-    const Eigen::Vector3d x = ev(s.x[i]) + d;
+    Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+    for (int k = 0; k < m; ++k) dv += phi_.block<3, 1>(3 * i, k) * eta_dot[k];
+    const Eigen::Vector3d x = ev(x0_[i]) + ev(d[i]);
     s.x[i] = av(x);
     s.v[i] = av(ev(V_air) + w.cross(x) + dv);
   }

@@ -10,102 +10,19 @@
 #include <string>
 #include <vector>
 
-#include "aero_variables.hpp"
+#include "aero_fmu_test.hpp"
 #include "flexflight/aero/aero_model.hpp"
 #include "flexflight/aero/solver.hpp"
 #include "flexflight/atmosphere.hpp"
-#include "flexflight/modal/modal_model.hpp"
-#include "fmi2/fmi2Functions.h"
-#include "fmi_test_log.hpp"
 
 namespace vr = flexflight::fmu::aero::vr;
-namespace st = flexflight::modal;
 namespace ae = flexflight::aero;
 
 namespace {
 
-using flexflight::test::Log;
-using flexflight::test::logger;
-const std::string kRes = FLEXFLIGHT_AERO_RESOURCES;
-
-class Fmu {
- public:
-  Fmu() : cb_{logger, nullptr, nullptr, nullptr, &log} {
-    const std::string uri = "file://" + kRes;
-    c = fmi2Instantiate("aero", fmi2CoSimulation, vr::kGuid, uri.c_str(), &cb_, fmi2False, fmi2True);
-  }
-  ~Fmu() {
-    if (c) fmi2FreeInstance(c);
-  }
-  Fmu(const Fmu&) = delete;
-  Fmu& operator=(const Fmu&) = delete;
-  fmi2Status enter() {
-    EXPECT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    return fmi2EnterInitializationMode(c);
-  }
-  fmi2Status exit() { return fmi2ExitInitializationMode(c); }
-  void init() {
-    ASSERT_EQ(enter(), fmi2OK);
-    ASSERT_EQ(exit(), fmi2OK) << log.all();
-  }
-  double real(fmi2ValueReference r) {
-    double v = NAN;
-    EXPECT_EQ(fmi2GetReal(c, &r, 1, &v), fmi2OK);
-    return v;
-  }
-  fmi2Status setReal(fmi2ValueReference r, double v) { return fmi2SetReal(c, &r, 1, &v); }
-  fmi2Status setInt(fmi2ValueReference r, int v) { return fmi2SetInteger(c, &r, 1, &v); }
-  fmi2Status setBool(fmi2ValueReference r, bool v) {
-    const fmi2Boolean b = v ? fmi2True : fmi2False;
-    return fmi2SetBoolean(c, &r, 1, &b);
-  }
-  fmi2Status setString(fmi2ValueReference r, const std::string& v) {
-    const char* s = v.c_str();
-    return fmi2SetString(c, &r, 1, &s);
-  }
-  fmi2Status step(double t, double h) { return fmi2DoStep(c, t, h, fmi2True); }
-  // Every Real output (F, M, coefficients, Q, Mach, q_dyn, residual_drop, min_cell_quality).
-  std::vector<double> outputs() {
-    std::vector<fmi2ValueReference> r;
-    for (unsigned v = vr::F_aero_x; v <= vr::min_cell_quality; ++v)
-      if (v != vr::inner_iterations) r.push_back(v);
-    std::vector<double> x(r.size());
-    EXPECT_EQ(fmi2GetReal(c, r.data(), r.size(), x.data()), fmi2OK);
-    return x;
-  }
-  Log log;
-  fmi2Component c = nullptr;
-
- private:
-  fmi2CallbackFunctions cb_;
-};
-
-// Rigid "modes" of the packaged wing on its beam line (geometry frame, x chordwise, z up):
-// translation z, translation x, rotation about the y axis through the origin.
-std::string rigidModes(const std::string& name, double shift_y = 0.0) {
-  st::ModalModel m;
-  for (int j = 0; j <= 10; ++j) {
-    m.node_ids.push_back(j + 1);
-    m.nodes.emplace_back(0.15, 0.1 * j + shift_y, 0.0);
-  }
-  const int N = static_cast<int>(m.nodes.size());
-  m.has_rotations = true;
-  m.phi = Eigen::MatrixXd::Zero(6 * N, 3);
-  for (int s = 0; s < N; ++s) {
-    m.phi(6 * s + 2, 0) = 1.0;
-    m.phi(6 * s + 0, 1) = 1.0;
-    const Eigen::Vector3d th(0, 1, 0);
-    m.phi.block<3, 1>(6 * s, 2) = th.cross(m.nodes[s]);
-    m.phi.block<3, 1>(6 * s + 3, 2) = th;
-  }
-  m.frequency_hz = Eigen::VectorXd::Constant(3, 1.0);
-  m.generalized_mass = Eigen::VectorXd::Constant(3, 1.0);
-  m.generalized_stiffness = Eigen::VectorXd::Constant(3, std::pow(2 * M_PI, 2));
-  m.damping_ratio = Eigen::VectorXd::Zero(3);
-  const std::string path = ::testing::TempDir() + "/ffa_" + name + ".modal";
-  st::writeModalModel(m, path);
-  return path;
-}
+using fftest::Fmu;
+using fftest::kRes;
+using fftest::rigidModes;
 
 std::string writeFile(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/ffa_" + name;
@@ -171,16 +88,11 @@ TEST(AeroFmu, StateRoundTripIsBitwise) {
     ASSERT_EQ(a.enter(), fmi2OK);
     ASSERT_EQ(a.setString(vr::model, model), fmi2OK);
     ASSERT_EQ(a.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
-    const bool euler = std::string(model) == "euler";
-    if (euler) {
-      ASSERT_EQ(a.setInt(vr::n_modes, 0), fmi2OK);
-    }
     ASSERT_EQ(a.exit(), fmi2OK) << a.log.all();
-    // Inputs change every step: the wall pitches (the grid moves for Euler) and, for piston,
-    // bends.
+    // Inputs change every step: the wall pitches and bends (the Euler model's grid moves and
+    // deforms, so the state holds a deformed mesh at three time levels).
     auto drive = [&](Fmu& f, int s) {
       ASSERT_EQ(f.setReal(vr::theta, 0.001 * s), fmi2OK);
-      if (euler) return;
       ASSERT_EQ(f.setReal(vr::eta_1, 0.01 * std::sin(0.3 * s)), fmi2OK);
       ASSERT_EQ(f.setReal(vr::eta_dot_2, 0.5 * std::cos(0.2 * s)), fmi2OK);
     };
@@ -205,6 +117,9 @@ TEST(AeroFmu, StateRoundTripIsBitwise) {
       return out;
     };
     const auto first = run(a);
+    if (std::string(model) == "euler") {
+      EXPECT_NE(first.back().back(), 1.0) << "min_cell_quality: the grid deforms";
+    }
     ASSERT_EQ(fmi2SetFMUstate(a.c, state), fmi2OK);
     EXPECT_EQ(run(a), first) << model << ": restore in the same instance";
     // A fresh instance with the same parameters, state deserialized into it.
@@ -212,9 +127,6 @@ TEST(AeroFmu, StateRoundTripIsBitwise) {
     ASSERT_EQ(b.enter(), fmi2OK);
     ASSERT_EQ(b.setString(vr::model, model), fmi2OK);
     ASSERT_EQ(b.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
-    if (euler) {
-      ASSERT_EQ(b.setInt(vr::n_modes, 0), fmi2OK);
-    }
     ASSERT_EQ(b.exit(), fmi2OK);
     fmi2FMUstate sb = nullptr;
     ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &sb), fmi2OK);
@@ -386,16 +298,4 @@ TEST(AeroFmu, EulerEqualsTheCoreRunDirectly) {
     EXPECT_NEAR(f.real(fv[k]), F[k], 1e-12 * scale) << k;
     EXPECT_NEAR(f.real(mv[k]), M[k], 1e-12 * scale) << k;
   }
-}
-
-// The CFD grid does not deform yet: a bending wall is refused, not silently ignored.
-TEST(AeroFmu, EulerRefusesAMovingWall) {
-  Fmu f;
-  ASSERT_EQ(f.enter(), fmi2OK);
-  ASSERT_EQ(f.setString(vr::model, "euler"), fmi2OK);
-  ASSERT_EQ(f.setInt(vr::numerics_steady_iterations, 5), fmi2OK);
-  ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
-  ASSERT_EQ(f.setReal(vr::eta_1, 0.01), fmi2OK);
-  EXPECT_EQ(f.step(0.0, 1e-3), fmi2Error);
-  EXPECT_TRUE(f.log.contains("does not deform yet")) << f.log.all();
 }

@@ -30,6 +30,9 @@ class ControlSurface {
   /// Adds the hinge rotation by delta [rad] of every node of the marker to d (one per mesh
   /// node, the wall-displacement array of MeshDeformation).
   void addDisplacement(double delta, std::vector<Vec3>& d) const;
+  /// Displacement (R(delta) - I)(x0 - p) of nodes()[k] (the aero models' Wall maps it to its
+  /// wall nodes: one rotation for the piston and the Euler model).
+  Vec3 displacement(double delta, std::size_t k) const;
 
  private:
   std::string marker_;

@@ -5,9 +5,11 @@
 // the control surfaces (wall nodes that rotate about a hinge line by delta). One object, built
 // once, shared by the piston and the Euler model, so both see the same motion and deformation.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "flexflight/aero/control_surface.hpp"
 #include "flexflight/aero/mesh.hpp"
 #include "flexflight/modal/geometry_frame.hpp"
 #include "flexflight/modal/modal_model.hpp"
@@ -68,17 +70,20 @@ class Wall {
   int nControls() const { return static_cast<int>(controls_.size()); }
   double extent() const { return extent_; }
 
+  /// Displacement of the wall nodes (body axes) for modal coordinates and control deflections:
+  /// Phi eta + the hinge rotations of the core's ControlSurface (linear superposition about
+  /// the reference wall). The one wall motion of both models: the piston model evaluates on it,
+  /// the Euler model hands it (mapped to the geometry frame) to MeshDeformation.
+  std::vector<Vec3> displacement(const std::vector<double>& eta, const std::vector<double>& delta) const;
+
   /// Wall positions and velocities through the air for a rigid motion (velocity of O_b
   /// through the air V_air and angular velocity omega, body axes), modal coordinates and
-  /// control deflections. Positions: reference + Phi eta + hinge rotations.
+  /// control deflections. Positions: reference + displacement(eta, delta); velocities
+  /// V_air + omega x r + Phi eta_dot (quasi-static controls: no delta_dot term).
   WallState state(const Vec3& V_air, const Vec3& omega, const std::vector<double>& eta,
                   const std::vector<double>& eta_dot, const std::vector<double>& delta) const;
 
  private:
-  struct Control {
-    std::vector<int> nodes;       ///< wall nodes that rotate
-    Eigen::Vector3d hinge, axis;  ///< body axes, axis unit
-  };
   void transferModes(const WallSpec& spec);
   void transferSpline(const WallSpec& spec, const modal::ModalModel& body_model);
 
@@ -87,7 +92,7 @@ class Wall {
   std::vector<Vec3> x0_;
   std::vector<int> face_ptr_{0}, face_nodes_;
   Eigen::MatrixXd phi_;
-  std::vector<Control> controls_;
+  std::vector<std::optional<ControlSurface>> controls_;  ///< geometry frame; empty: unused slot
   double extent_ = 0;
 };
 
