@@ -46,6 +46,47 @@ SplineTransfer::SplineTransfer(const std::vector<Vec3>& structure, const std::ve
   build(wall, opt);
 }
 
+SplineTransfer SplineTransfer::rigidLink(const std::vector<Vec3>& nodes, const std::vector<Vec3>& wall,
+                                         const SplineOptions& opt) {
+  const int n = static_cast<int>(nodes.size());
+  if (n < 1) throw ConfigurationError("rigid-link transfer: needs at least 1 structural node");
+  SplineTransfer T;
+  T.beam_ = true;
+  T.identity_ = true;
+  T.kernel_ = SplineKernel::Volume;  // not used
+  T.n_nodes_ = n;
+  T.n_wall_ = static_cast<int>(wall.size());
+  T.coverage_.bound = opt.max_distance;
+  for (int k = 0; k < T.n_wall_; ++k) {
+    int best = 0;
+    double d2 = 1e300;
+    for (int i = 0; i < n; ++i) {
+      const double dx = wall[k][0] - nodes[i][0], dy = wall[k][1] - nodes[i][1], dz = wall[k][2] - nodes[i][2];
+      const double d = dx * dx + dy * dy + dz * dz;
+      if (d < d2) d2 = d, best = i;
+    }
+    T.points_.push_back(wall[k]);
+    T.sat_node_.push_back(best);
+    T.sat_offset_.push_back({wall[k][0] - nodes[best][0], wall[k][1] - nodes[best][1], wall[k][2] - nodes[best][2]});
+    const double d = std::sqrt(d2);
+    if (d > T.coverage_.max_distance) {
+      T.coverage_.max_distance = d;
+      T.coverage_.worst_point = k;
+    }
+    if (opt.max_distance > 0 && d > opt.max_distance) ++T.coverage_.uncovered_points;
+  }
+  if (T.coverage_.uncovered_points > 0 && !opt.allow_extrapolation) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  " is %.4g m from the nearest structural node (bound %.4g m); %d wall point(s) beyond",
+                  T.coverage_.max_distance, T.coverage_.bound, T.coverage_.uncovered_points);
+    throw ConfigurationError("rigid-link transfer: the structural nodes do not cover the wall: wall point " +
+                             std::to_string(T.coverage_.worst_point) + " at " +
+                             pointText(wall[T.coverage_.worst_point]) + buf);
+  }
+  return T;
+}
+
 SplineTransfer SplineTransfer::beam(const std::vector<Vec3>& nodes, double offset, const std::vector<Vec3>& wall,
                                     const SplineOptions& opt) {
   const int n = static_cast<int>(nodes.size());
@@ -92,6 +133,7 @@ SplineTransfer SplineTransfer::beam(const std::vector<Vec3>& nodes, double offse
 void SplineTransfer::build(const std::vector<Vec3>& wall, const SplineOptions& opt) {
   const int n = static_cast<int>(points_.size());
   const int nw = static_cast<int>(wall.size());
+  n_wall_ = nw;
   if (n < 3) throw ConfigurationError("spline transfer: needs at least 3 structural points, got " + std::to_string(n));
 
   // Centred, scaled coordinates and their principal axes (conditioning; plane of Plate).
@@ -205,20 +247,20 @@ std::vector<Vec3> SplineTransfer::toWall(const std::vector<double>& field) const
     }
     u.row(p) = Eigen::RowVector3d(v[0], v[1], v[2]);
   }
-  const Eigen::MatrixXd w = H_ * u;
+  const Eigen::MatrixXd w = identity_ ? u : Eigen::MatrixXd(H_ * u);
   std::vector<Vec3> out(w.rows());
   for (Eigen::Index k = 0; k < w.rows(); ++k) out[k] = {w(k, 0), w(k, 1), w(k, 2)};
   return out;
 }
 
 std::vector<double> SplineTransfer::toStructure(const std::vector<Vec3>& wall_force) const {
-  if (static_cast<Eigen::Index>(wall_force.size()) != H_.rows())
+  if (static_cast<int>(wall_force.size()) != n_wall_)
     throw ConfigurationError("spline transfer: " + std::to_string(wall_force.size()) + " wall forces for " +
-                             std::to_string(H_.rows()) + " wall points");
-  Eigen::MatrixXd f(H_.rows(), 3);
-  for (Eigen::Index k = 0; k < H_.rows(); ++k)
-    f.row(k) = Eigen::RowVector3d(wall_force[k][0], wall_force[k][1], wall_force[k][2]);
-  const Eigen::MatrixXd fp = H_.transpose() * f;  // force at each interpolation point
+                             std::to_string(n_wall_) + " wall points");
+  Eigen::MatrixXd f(n_wall_, 3);
+  for (int k = 0; k < n_wall_; ++k) f.row(k) = Eigen::RowVector3d(wall_force[k][0], wall_force[k][1], wall_force[k][2]);
+  // Force at each interpolation point.
+  const Eigen::MatrixXd fp = identity_ ? f : Eigen::MatrixXd(H_.transpose() * f);
   const int dof = dofsPerNode();
   std::vector<double> out(dof * n_nodes_, 0.0);
   for (Eigen::Index p = 0; p < fp.rows(); ++p) {

@@ -113,12 +113,15 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(geometryFrame(spec.o
   transferModes(spec);
 }
 
-// Mode shapes at the wall nodes, Phi_wall = H Phi_s, by one of two transfers; loads go back by
-// the transpose (Q = Phi_wall^T f), so force and virtual work are conserved either way.
-// - tps: thin-plate/radial spline of the core (SplineTransfer, rigid motions exact); a beam model
-//   (structural nodes on a line, with rotations) gets satellite points at +-c_ref/2 normal to it,
-//   moving rigidly with their node, so that torsion and bending reach the whole wing.
-// - rigid_link: wall node i follows the nearest structural node s, u_i = u_s + theta_s x (x_i - x_s).
+// Mode shapes at the wall nodes, Phi_wall = H Phi_s, by the core's SplineTransfer (one path for
+// both models; loads go back by the transpose, Q = Phi_wall^T f, so force and virtual work are
+// conserved). Two ways to build H:
+// - tps: thin-plate/radial spline (kernel chosen by the structural points: the planar
+//   Harder-Desmarais kernel for a plate model, the 3D one otherwise; rigid motions exact); a beam
+//   model (structural nodes on a line, with rotations) gets satellite points at +-c_ref/2 normal
+//   to it, moving rigidly with their node, so that torsion and bending reach the whole wing.
+// - rigid_link: each wall node is a satellite of the nearest structural node,
+//   u_i = u_s + theta_s x (x_i - x_s), H = I: the beam model's own kinematics (sections rigid).
 void Wall::transferModes(const WallSpec& spec) {
   phi_.resize(3 * nNodes(), 0);
   if (spec.modal_file.empty() || spec.n_modes == 0) return;
@@ -136,43 +139,37 @@ void Wall::transferModes(const WallSpec& spec) {
   if (file.nNodes() == 0) throw ConfigurationError("modal_file '" + spec.modal_file + "' has no nodes");
   // Nodes and shapes in body axes, by the same mapping as the mesh (and as the structure FMU's).
   const modal::ModalModel mm = modal::toBodyFrame(file, frame_);
-  const std::vector<Eigen::Vector3d>& xs = mm.nodes;
+  std::vector<Vec3> sn;
+  for (const Eigen::Vector3d& x : mm.nodes) sn.push_back(av(x));
+  SplineTransfer T = spec.transfer == "tps" ? splineTransfer(spec, mm, sn) : [&] {
+    // Structural nodes must reach every part of the wall (a beam model inside the wing does).
+    SplineOptions opt;
+    opt.allow_extrapolation = true;
+    SplineTransfer R = SplineTransfer::rigidLink(sn, x0_, opt);
+    const double bound = 0.25 * extent_;
+    const SplineCoverage& c = R.coverage();
+    if (c.max_distance > bound)
+      throw ConfigurationError("modal_file '" + spec.modal_file + "': its nodes do not cover the wall: wall node at " +
+                               fmtPoint(frame_.A.transpose() * ev(x0_[c.worst_point]) + frame_.origin) +
+                               " (geometry frame) is " + fmt(c.max_distance) +
+                               " m from the nearest structural node, more than " + fmt(bound) +
+                               " m (a quarter of the wall's size); check geometry.origin/axes and the units");
+    return R;
+  }();
   phi_.setZero(3 * nNodes(), spec.n_modes);
-  if (spec.transfer == "tps") {
-    transferSpline(spec, mm);
-    return;
+  const int dofs = T.dofsPerNode();
+  for (int k = 0; k < spec.n_modes; ++k) {
+    std::vector<double> field(dofs * mm.nNodes());
+    for (int s = 0; s < mm.nNodes(); ++s)
+      for (int c = 0; c < dofs; ++c) field[dofs * s + c] = mm.phi(6 * s + c, k);
+    const std::vector<Vec3> W = T.toWall(field);
+    for (int i = 0; i < nNodes(); ++i)
+      for (int c = 0; c < 3; ++c) phi_(3 * i + c, k) = W[i][c];
   }
-  double worst = 0;
-  int worst_node = -1;
-  for (int i = 0; i < nNodes(); ++i) {
-    const Eigen::Vector3d xi = ev(x0_[i]);
-    int best = 0;
-    double d2 = std::numeric_limits<double>::max();
-    for (int s = 0; s < mm.nNodes(); ++s) {
-      const double d = (xs[s] - xi).squaredNorm();
-      if (d < d2) d2 = d, best = s;
-    }
-    if (d2 > worst) worst = d2, worst_node = i;
-    const Eigen::Vector3d arm = xi - xs[best];
-    for (int k = 0; k < spec.n_modes; ++k) {
-      const Eigen::Vector3d u = mm.phi.block<3, 1>(6 * best, k);
-      const Eigen::Vector3d th = mm.phi.block<3, 1>(6 * best + 3, k);
-      phi_.block<3, 1>(3 * i, k) = u + th.cross(arm);
-    }
-  }
-  // Structural nodes must reach every part of the wall (a beam model inside the wing does).
-  const double bound = 0.25 * extent_;
-  if (std::sqrt(worst) > bound)
-    throw ConfigurationError("modal_file '" + spec.modal_file + "': its nodes do not cover the wall: wall node at " +
-                             fmtPoint(frame_.A.transpose() * ev(x0_[worst_node]) + frame_.origin) +
-                             " (geometry frame) is " + fmt(std::sqrt(worst)) +
-                             " m from the nearest structural node, more than " + fmt(bound) +
-                             " m (a quarter of the wall's size); check geometry.origin/axes and the units");
 }
 
-void Wall::transferSpline(const WallSpec& spec, const modal::ModalModel& mm) {
-  std::vector<Vec3> sn, wn = x0_;
-  for (const Eigen::Vector3d& x : mm.nodes) sn.push_back(av(x));
+SplineTransfer Wall::splineTransfer(const WallSpec& spec, const modal::ModalModel& mm,
+                                    const std::vector<Vec3>& sn) const {
   // A line of nodes (a beam model) makes the spline degenerate: use the beam form.
   Eigen::MatrixXd X(mm.nNodes(), 3);
   for (int s = 0; s < mm.nNodes(); ++s) X.row(s) = mm.nodes[s].transpose();
@@ -185,16 +182,7 @@ void Wall::transferSpline(const WallSpec& spec, const modal::ModalModel& mm) {
                              "rotations, which the spline transfer of a beam needs; write the modes with rotations or "
                              "use transfer = rigid_link");
   try {
-    const SplineTransfer T = line ? SplineTransfer::beam(sn, 0.5 * spec.c_ref, wn) : SplineTransfer(sn, wn);
-    const int dofs = T.dofsPerNode();
-    for (int k = 0; k < spec.n_modes; ++k) {
-      std::vector<double> field(dofs * mm.nNodes());
-      for (int s = 0; s < mm.nNodes(); ++s)
-        for (int c = 0; c < dofs; ++c) field[dofs * s + c] = mm.phi(6 * s + c, k);
-      const std::vector<Vec3> W = T.toWall(field);
-      for (int i = 0; i < nNodes(); ++i)
-        for (int c = 0; c < 3; ++c) phi_(3 * i + c, k) = W[i][c];
-    }
+    return line ? SplineTransfer::beam(sn, 0.5 * spec.c_ref, x0_) : SplineTransfer(sn, x0_);
   } catch (const ConfigurationError& e) {
     throw ConfigurationError("modal_file '" + spec.modal_file + "' (transfer tps): " + e.what());
   }

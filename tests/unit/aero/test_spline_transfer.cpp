@@ -337,3 +337,46 @@ TEST(AeroSpline, UncoveredWallIsReported) {
   EXPECT_NEAR(T.coverage().max_distance, 0.5, 0.01);  // tip 0.5 beyond the last row
   EXPECT_EQ(SplineTransfer(midPlane(9), w).coverage().uncovered_points, 0);
 }
+
+// Rigid links: every wall point moves with its nearest beam node, u = u_s + theta_s x (x - x_s)
+// (an elastic field, not only a rigid motion), and the loads are the exact transpose (equal
+// virtual work for any field).
+TEST(AeroSpline, RigidLinksFollowTheNearestNode) {
+  const std::vector<Vec3> w = finWall();
+  std::vector<Vec3> beam;
+  for (int k = 0; k <= 10; ++k) beam.push_back({0.4, 0.0, k / 10.0});
+  const SplineTransfer T = SplineTransfer::rigidLink(beam, w);
+  EXPECT_EQ(T.dofsPerNode(), 6);
+  EXPECT_EQ(T.wallPoints(), static_cast<int>(w.size()));
+  std::vector<double> field;
+  for (std::size_t i = 0; i < beam.size(); ++i)
+    for (int c = 0; c < 6; ++c) field.push_back(0.01 * std::sin(1.0 + 3.0 * i + c));
+  const std::vector<Vec3> uw = T.toWall(field);
+  double err = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    // The nearest node (a point midway between two may follow either).
+    double dmin = 1e300, ek = 1e300;
+    for (const Vec3& b : beam) dmin = std::min(dmin, std::abs(w[k][2] - b[2]));
+    for (std::size_t s = 0; s < beam.size(); ++s) {
+      if (std::abs(w[k][2] - beam[s][2]) > dmin + 1e-12) continue;
+      const Vec3 r = cross({field[6 * s + 3], field[6 * s + 4], field[6 * s + 5]},
+                           {w[k][0] - beam[s][0], w[k][1] - beam[s][1], w[k][2] - beam[s][2]});
+      double e = 0;
+      for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(uw[k][c] - field[6 * s + c] - r[c]));
+      ek = std::min(ek, e);
+    }
+    err = std::max(err, ek);
+  }
+  EXPECT_LT(err, 1e-15);
+  const std::vector<Vec3> f = randomForces(w.size(), 5);
+  const std::vector<double> fs = T.toStructure(f);
+  double Ww = 0, Ws = 0;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    for (int c = 0; c < 3; ++c) Ww += f[k][c] * uw[k][c];
+  for (std::size_t i = 0; i < fs.size(); ++i) Ws += fs[i] * field[i];
+  EXPECT_NEAR(Ws, Ww, 1e-14 * std::abs(Ww) + 1e-15);
+  // Coverage: a bound below the largest distance is an error naming the point.
+  SplineOptions tight;
+  tight.max_distance = 0.01;
+  EXPECT_THROW(SplineTransfer::rigidLink(beam, w, tight), flexflight::ConfigurationError);
+}

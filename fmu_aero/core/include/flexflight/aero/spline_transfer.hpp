@@ -70,9 +70,17 @@ class SplineTransfer {
   static SplineTransfer beam(const std::vector<Vec3>& beam_nodes, double offset, const std::vector<Vec3>& wall,
                              const SplineOptions& opt = {});
 
+  /// Rigid links (6-DOF nodes): each wall point is a satellite of its nearest node, moving
+  /// rigidly with it (u + theta x r, the beam() satellites' rule) and H is the identity (not
+  /// stored). The beam model's own kinematics (sections stay rigid), for a beam inside a wing
+  /// without interpolating between satellites. coverage() gives the largest wall-point distance
+  /// to its node (bound: opt.max_distance, 0 none; beyond it ConfigurationError unless allowed).
+  static SplineTransfer rigidLink(const std::vector<Vec3>& nodes, const std::vector<Vec3>& wall,
+                                  const SplineOptions& opt = {});
+
   int dofsPerNode() const { return beam_ ? 6 : 3; }
   int structureNodes() const { return n_nodes_; }
-  int wallPoints() const { return static_cast<int>(H_.rows()); }
+  int wallPoints() const { return n_wall_; }
   SplineKernel kernel() const { return kernel_; }  ///< the kernel used (never Auto)
   const SplineCoverage& coverage() const { return coverage_; }
 
@@ -83,7 +91,7 @@ class SplineTransfer {
   std::vector<double> toStructure(const std::vector<Vec3>& wall_force) const;
 
   /// The interpolation points (structural nodes, then satellites for beams) and H, one row per
-  /// wall point, one column per point.
+  /// wall point, one column per point (empty for rigidLink(): the identity).
   const std::vector<Vec3>& points() const { return points_; }
   const Eigen::MatrixXd& H() const { return H_; }
 
@@ -95,8 +103,9 @@ class SplineTransfer {
   Eigen::MatrixXd H_;
   SplineKernel kernel_ = SplineKernel::Volume;
   SplineCoverage coverage_;
-  int n_nodes_ = 0;
+  int n_nodes_ = 0, n_wall_ = 0;
   bool beam_ = false;
+  bool identity_ = false;  ///< rigidLink(): H = I
   std::vector<int> sat_node_;     ///< beam: node of each point
   std::vector<Vec3> sat_offset_;  ///< beam: offset r of each point from its node (0 for the node)
 };

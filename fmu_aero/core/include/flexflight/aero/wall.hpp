@@ -11,6 +11,7 @@
 
 #include "flexflight/aero/control_surface.hpp"
 #include "flexflight/aero/mesh.hpp"
+#include "flexflight/aero/spline_transfer.hpp"
 #include "flexflight/modal/geometry_frame.hpp"
 #include "flexflight/modal/modal_model.hpp"
 
@@ -85,7 +86,8 @@ class Wall {
 
  private:
   void transferModes(const WallSpec& spec);
-  void transferSpline(const WallSpec& spec, const modal::ModalModel& body_model);
+  SplineTransfer splineTransfer(const WallSpec& spec, const modal::ModalModel& body_model,
+                                const std::vector<Vec3>& nodes) const;
 
   modal::GeometryFrame frame_;
   std::vector<int> mesh_node_, wall_of_mesh_;
