@@ -10,11 +10,12 @@ add_custom_command(
   COMMAND ${GMSH_EXECUTABLE} -3 ${wing}/plate_wing.geo -format msh41 -o ${wing_msh} > ${CMAKE_CURRENT_BINARY_DIR}/plate_wing_gmsh.log
   DEPENDS ${wing}/plate_wing.geo
   COMMENT "Mesh of the plate-like wing (aero FMU resource)" VERBATIM)
+# The modal model is made once (fmu_structure/CMakeLists.txt, shared with the structure FMU) and
+# copied here beside the mesh: this directory is the resources folder of the FMU tests.
 add_custom_command(
   OUTPUT ${wing_modal}
-  COMMAND flexflight_modes ${wing}/plate_wing.fe -o ${wing_modal}
-  DEPENDS flexflight_modes ${wing}/plate_wing.fe
-  COMMENT "Modal model of the plate-like wing (aero FMU resource)")
+  COMMAND ${CMAKE_COMMAND} -E copy ${FLEXFLIGHT_PLATE_WING_MODAL} ${wing_modal}
+  DEPENDS ${FLEXFLIGHT_PLATE_WING_MODAL} plate_wing_modal VERBATIM)
 flexflight_add_fmu(NAME aero
   XML ${PROJECT_SOURCE_DIR}/modelDescriptions/aero.xml
   SOURCES aero_fmu.cpp

@@ -6,21 +6,13 @@ add_custom_command(
   COMMAND flexflight_modes ${PROJECT_SOURCE_DIR}/examples/pendulum/pendulum.fe -o ${pendulum_modal}
   DEPENDS flexflight_modes ${PROJECT_SOURCE_DIR}/examples/pendulum/pendulum.fe
   COMMENT "Modal model of the flexible pendulum (structure FMU resource)")
-# The plate-like half wing of examples/plate_wing (the aero FMU's default wing) ships too, so
-# that the flexible-wing example (examples/flexible_wing) names it model_file = plate_wing.modal.
-set(structure_resources ${pendulum_modal})
-set(wing_fe ${PROJECT_SOURCE_DIR}/examples/plate_wing/plate_wing.fe)
-if(EXISTS ${wing_fe})
-  set(wing_modal ${CMAKE_CURRENT_BINARY_DIR}/plate_wing.modal)
-  add_custom_command(
-    OUTPUT ${wing_modal}
-    COMMAND flexflight_modes ${wing_fe} -o ${wing_modal}
-    DEPENDS flexflight_modes ${wing_fe}
-    COMMENT "Modal model of the plate-like wing (structure FMU resource)")
-  list(APPEND structure_resources ${wing_modal})
-endif()
+# The plate-like half wing of examples/plate_wing (the aero FMU's default wing, made once by
+# ../CMakeLists.txt) ships too, so that the flexible-wing example (examples/flexible_wing) names
+# it model_file = plate_wing.modal.
+set(structure_resources ${pendulum_modal} ${FLEXFLIGHT_PLATE_WING_MODAL})
 flexflight_add_fmu(NAME structure
   XML ${PROJECT_SOURCE_DIR}/modelDescriptions/structure.xml
   SOURCES structure_fmu.cpp
   LIBRARIES flexflight_structure_core
   RESOURCES ${structure_resources})
+add_dependencies(structure_package plate_wing_modal)
