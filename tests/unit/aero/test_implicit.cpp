@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/aero/deformation.hpp"
 #include "flexflight/aero/solver.hpp"
 
 using namespace flexflight::aero;
@@ -45,11 +46,12 @@ Solver bump(const SolverOptions& base) {
   return s;
 }
 
-// AGARD 445.6 wing, sea-level air.
+// AGARD 445.6 wing (planform of agard445.geo), sea-level air.
+constexpr double kRootChord = 0.558698, kTipChord = 0.368198, kSemiSpan = 0.762, kTipLeadingEdgeX = 0.809625;
 Solver agard(const SolverOptions& base, double M, double alpha_deg) {
   const FreeStream inf = FreeStream::fromMach(M, alpha_deg * M_PI / 180, 0, 1e5, 288.15);
   SolverOptions opt = base;
-  opt.ref_length = 0.558698;  // root chord
+  opt.ref_length = kRootChord;
   Solver s(readGmsh(meshPath("agard445.msh")), opt, inf);
   s.setBoundary("farfield", BoundaryKind::FarField);
   s.setBoundary("symmetry", BoundaryKind::Symmetry);
@@ -142,9 +144,7 @@ TEST(AeroImplicitLong, TransonicAgardWingEqualsTheLuSgsSolution) {
   Solver::SteadyResult r;
   solveCounting(s, 300, 10, &r);
   ASSERT_TRUE(r.converged);
-  SolverOptions lu;
-  lu.ref_length = 0.558698;
-  Solver l = agard(lu, 0.96, 1.0);
+  Solver l = agard(SolverOptions{}, 0.96, 1.0);  // LU-SGS, the default
   Solver::SteadyResult rl;
   const int lu8 = solveCounting(l, 20000, 10, &rl);
   std::printf("LU-SGS AGARD 445.6 M 0.96: 8 decades in %d iterations, 10 in %d\n", lu8, rl.iterations);
@@ -217,45 +217,119 @@ TEST(AeroImplicit, OneAndTwoThreadsGiveTheSameStateBitwise) {
 }
 
 namespace {
-// Dual time on the AGARD wing pitching rigidly about the quarter chord of the root (a stand-in
-// for the first torsion mode, 38.165 Hz, Yates), 0.5 deg, 200 steps per cycle, from the steady
-// solution. Returns the smallest decades reached by a step's inner iterations and the largest
-// inner-iteration count.
+// Dual time at the AGARD flutter time step: the first torsion mode's frequency (38.165 Hz,
+// Yates), 200 steps per cycle, from the steady solution. `move(s, theta)` sets the grid of the
+// step's end for the motion's angle theta = 0.5 deg sin(omega t). Returns the smallest decades
+// reached by a step's inner iterations and the largest inner-iteration count.
 struct DualTimeRun {
   double min_decades = 1e9;
   int max_inner = 0;
 };
-DualTimeRun pitchingWing(Solver& s, int steps, int max_inner, double orders) {
-  const double f = 38.165, dt = 1 / (200 * f), amp = 0.5 * M_PI / 180;
+constexpr double kTorsionHz = 38.165, kAmplitude = 0.5 * M_PI / 180;
+template <class Move>
+DualTimeRun flutterSteps(Solver& s, int steps, int max_inner, double orders, Move&& move) {
+  const double dt = 1 / (200 * kTorsionHz);
   s.startUnsteady();
   DualTimeRun out;
   for (int n = 1; n <= steps; ++n) {
-    s.setNextRigidTransform(
-        RigidTransform::about({0.25 * 0.558698, 0, 0}, {0, 1, 0}, amp * std::sin(2 * M_PI * f * n * dt)));
+    move(s, kAmplitude * std::sin(2 * M_PI * kTorsionHz * n * dt));
     const auto r = s.step(dt, max_inner, orders);
     out.min_decades = std::min(out.min_decades, std::log10(r.residual0 / r.residual));
     out.max_inner = std::max(out.max_inner, r.inner);
   }
   return out;
 }
+
+// The steady AGARD solution at M 0.96 by the implicit solver, and an LU-SGS solver in the same
+// state (built in place: nothing holds a moved-from solver).
+struct SteadyAgardPair {
+  Solver implicit = agard(implicitOptions(), 0.96, 0.0);
+  Solver lusgs = agard(SolverOptions{}, 0.96, 0.0);  // LU-SGS, the default
+  SteadyAgardPair() {
+    implicit.solveSteady(300, 8);
+    lusgs.setState(implicit.state());
+  }
+};
+
+void printFlutterSteps(const char* motion, const DualTimeRun& im, const DualTimeRun& ls) {
+  std::printf(
+      "dual time, AGARD M 0.96, %s, dt = T/200: implicit >= %.2f decades in <= %d inner iterations; LU-SGS >= "
+      "%.2f decades in %d\n",
+      motion, im.min_decades, im.max_inner, ls.min_decades, ls.max_inner);
+}
+
+// Rigid pitch about the quarter chord of the root.
+void rigidPitch(Solver& s, double theta) {
+  s.setNextRigidTransform(RigidTransform::about({0.25 * kRootChord, 0, 0}, {0, 1, 0}, theta));
+}
+
+// A first-torsion-like mode shape: each section turns nose up about its mid-chord point by
+// theta y / span (zero at the root, theta at the tip). The spring analogy carries the wall's
+// displacement into the volume grid (the root slides on the symmetry plane, the far field
+// stays) and the ALE metrics follow the deformed grid (Solver::setNextPositions).
+class TorsionMode {
+ public:
+  explicit TorsionMode(const Mesh& m) : mesh_(m), def_(m, {"wing"}, {"symmetry"}) {}
+  std::vector<Vec3> wallDisplacement(double theta) const {
+    std::vector<Vec3> d(mesh_.nNodes(), Vec3{0, 0, 0});
+    for (int i : def_.wallNodes()) {
+      const Vec3& x = mesh_.x[i];
+      const double eta = x[1] / kSemiSpan, a = theta * eta;
+      const double dx = x[0] - (kTipLeadingEdgeX * eta + 0.5 * (kRootChord + (kTipChord - kRootChord) * eta));
+      d[i] = {dx * (std::cos(a) - 1) + x[2] * std::sin(a), 0, -dx * std::sin(a) + x[2] * (std::cos(a) - 1)};
+    }
+    return d;
+  }
+  const MeshDeformation& deformation() const { return def_; }
+  void operator()(Solver& s, double theta) {
+    def_.positions(wallDisplacement(theta), x_);
+    s.setNextPositions(x_);
+  }
+
+ private:
+  const Mesh& mesh_;
+  MeshDeformation def_;
+  std::vector<double> x_;
+};
+
+double largestDisplacement(const std::vector<Vec3>& d, const std::vector<int>& nodes) {
+  double m = 0;
+  for (int i : nodes) m = std::max(m, std::hypot(d[i][0], d[i][1], d[i][2]));
+  return m;
+}
 }  // namespace
 
 TEST(AeroImplicit, DualTimeAtTheFlutterStepConvergesThreeDecadesInTenInnerIterations) {
-  Solver s = agard(implicitOptions(), 0.96, 0.0);
-  s.solveSteady(300, 8);
-  const DualTimeRun im = pitchingWing(s, 8, 10, 3);
-  SolverOptions lu;
-  lu.ref_length = 0.558698;
-  Solver l = agard(lu, 0.96, 0.0);
-  l.setState(s.state());
-  const DualTimeRun ls = pitchingWing(l, 8, 10, 3);
-  std::printf(
-      "dual time, AGARD M 0.96, dt = T/200: implicit >= %.2f decades in <= %d inner iterations; LU-SGS >= "
-      "%.2f decades in %d\n",
-      im.min_decades, im.max_inner, ls.min_decades, ls.max_inner);
+  SteadyAgardPair p;
+  const DualTimeRun im = flutterSteps(p.implicit, 8, 10, 3, rigidPitch),
+                    ls = flutterSteps(p.lusgs, 8, 10, 3, rigidPitch);
+  printFlutterSteps("rigid pitch", im, ls);
   EXPECT_GE(im.min_decades, 3.0);
   EXPECT_LE(im.max_inner, 10);
   EXPECT_LT(ls.min_decades, 3.0);  // what the implicit solver is for
+}
+
+TEST(AeroImplicit, DualTimeOnAGridDeformingWithATorsionModeConvergesThreeDecadesInTenInnerIterations) {
+  SteadyAgardPair p;
+  TorsionMode mode_im(p.implicit.mesh()), mode_lu(p.lusgs.mesh());
+  const DualTimeRun im = flutterSteps(p.implicit, 6, 10, 3, mode_im), ls = flutterSteps(p.lusgs, 6, 10, 3, mode_lu);
+  printFlutterSteps("torsion mode on a deforming grid", im, ls);
+  EXPECT_GE(im.min_decades, 3.0);
+  EXPECT_LE(im.max_inner, 10);
+  // The mode: at the amplitude the tip's trailing edge moves by half the tip chord times it, and
+  // the volume grid deforms with the wall.
+  const std::vector<Vec3> d_wall = mode_im.wallDisplacement(kAmplitude);
+  const MeshDeformation& def = mode_im.deformation();
+  std::vector<int> interior;
+  std::vector<char> on_wall(p.implicit.mesh().nNodes(), 0);
+  for (int i : def.wallNodes()) on_wall[i] = 1;
+  for (int i = 0; i < p.implicit.mesh().nNodes(); ++i)
+    if (!on_wall[i]) interior.push_back(i);
+  const double wall = largestDisplacement(d_wall, def.wallNodes()),
+               volume = largestDisplacement(def.displacement(d_wall), interior);
+  std::printf("torsion mode at 0.5 deg: largest wall displacement %.4e m, largest off the wall %.4e m\n", wall, volume);
+  EXPECT_NEAR(wall, 0.5 * kTipChord * kAmplitude, 1e-3 * wall);
+  EXPECT_GT(volume, 0.3 * wall);
 }
 
 namespace {
