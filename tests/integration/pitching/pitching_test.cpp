@@ -5,8 +5,11 @@
 // flight FMU's position and attitude each step), Gauss-Seidel flight -> aero. Against the core
 // test's procedure run directly: grid fixed in the stream, rigid rotation about the pivot, the
 // same numerics. The two differ only by the frame (the FMU's grid translates at U through air at
-// rest; Galilean shift of the steady state) and by the steady ramp (cfl_max, cfl_growth are not
-// FMU parameters: solver defaults in both runs). Coarse mesh (same .geo), 2 periods of 20 steps.
+// rest; Galilean shift of the steady state). What the FMU does not expose is set alike in the
+// core run: the steady ramp (cfl_max, cfl_growth: solver defaults) and the inflow and outflow
+// markers as characteristic far field (the FMU's markers.farfield; at these supersonic normal
+// Mach numbers it is the core test's supersonic inflow and outflow flux). Coarse mesh (same
+// .geo), 2 periods of 20 steps.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
