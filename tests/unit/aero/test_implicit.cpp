@@ -119,6 +119,30 @@ TEST(AeroImplicit, SubsonicBumpConvergesEightDecadesToTheLuSgsSolution) {
   EXPECT_GT(lu8, 4 * it8);
 }
 
+TEST(AeroImplicit, AusmPlusUpBumpStallsAtTheKinkOfItsMachScaling) {
+  // The Jacobian is Roe's whatever the flux, which is enough for AUSM+-up's smooth part, but the
+  // scaling M_0^2 = min(1, max(Mbar^2, M_inf^2)) has a kink at the free-stream state itself:
+  // nodes near free stream switch branch from one iteration to the next and the residual stalls
+  // near 3.6 decades (LU-SGS: 4.5 in 4000 iterations). With M_0 frozen at M_inf both solvers
+  // reach 8 decades (185 and 1387 iterations), so the stall is the flux's, not the solver's.
+  // Characterised here so that a smooth scaling shows up as a failure to be turned into the
+  // 8-decade assertion.
+  SolverOptions opt = implicitOptions();
+  opt.flux = FluxScheme::AusmPlusUp;
+  Solver s = bump(opt);
+  double r0 = 0, best = 1e300;
+  const auto r = s.solveSteady(80, 8, [&](const IterationRecord& it) {
+    if (it.iteration == 0) r0 = it.residual;
+    best = std::min(best, it.residual);
+  });
+  const double decades = std::log10(r0 / best);
+  std::printf("implicit bump M 0.5, AUSM+-up: best %.2f decades in 80 iterations, last %.2f\n", decades,
+              std::log10(r0 / r.residual));
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(decades, 3.0);  // the Roe Jacobian converges the smooth part
+  EXPECT_LT(decades, 4.5);
+}
+
 TEST(AeroImplicit, TransonicAgardWingConvergesEightDecades) {
   // M 0.96, alpha 1 deg, limited second order; 5k nodes (coarse, for CI).
   Solver s = agard(implicitOptions(), 0.96, 1.0);
