@@ -104,7 +104,7 @@ add_executable(aero_motion_tests
   test_deformation.cpp
   test_spline_transfer.cpp)
 # Pitching airfoil against linear theory (the slowest aero tests, each under a minute of one
-# core); label validation.
+# core); label validation (ctest -L validation).
 add_executable(aero_pitching_tests
   test_pitching.cpp)
 foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_implicit_tests aero_motion_tests aero_pitching_tests)
@@ -115,7 +115,7 @@ foreach(t aero_unit_tests aero_flow_tests aero_ale_tests aero_implicit_tests aer
                              $<$<BOOL:${FLEXFLIGHT_AERO_PITCHING_FINE}>:AERO_PITCHING_FINE>
                              $<$<BOOL:${FLEXFLIGHT_AERO_IMPLICIT_LONG}>:AERO_IMPLICIT_LONG>)
   if(t STREQUAL aero_pitching_tests)
-    gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "aero;validation")
+    gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation) # one value: a list would pass only its first
   else()
     gtest_discover_tests(${t} TEST_PREFIX "aero." DISCOVERY_TIMEOUT 60)
   endif()
