@@ -221,7 +221,7 @@
     <ScalarVariable name="numerics.steady_residual_drop" valueReference="64" causality="parameter" variability="fixed" description="decades of residual drop that end the steady initialization">
       <Real start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="numerics.linear_solver" valueReference="65" causality="parameter" variability="fixed" description="implicit pseudo-time solver: lusgs">
+    <ScalarVariable name="numerics.linear_solver" valueReference="65" causality="parameter" variability="fixed" description="implicit pseudo-time solver: lusgs (matrix-free LU-SGS) or implicit (first-order block Jacobian, ILU(0)-preconditioned FGMRES, adaptive CFL: 3 decades in a few inner iterations at a flutter time step, docs/aero.md)">
       <String start="lusgs"/>
     </ScalarVariable>
     <ScalarVariable name="numerics.threads" valueReference="66" causality="parameter" variability="fixed" description="threads of the flow solver (results do not depend on it)">

@@ -96,7 +96,9 @@ par("numerics.residual_drop", "3", None, "inner iterations stop when the residua
 par("numerics.steady_iterations", "2000", None, "iterations of the steady initialization (limit)", typ="Integer",
     extra='min="0"')
 par("numerics.steady_residual_drop", "6", None, "decades of residual drop that end the steady initialization")
-par("numerics.linear_solver", "lusgs", None, "implicit pseudo-time solver: lusgs", typ="String")
+par("numerics.linear_solver", "lusgs", None, "implicit pseudo-time solver: lusgs (matrix-free LU-SGS) or implicit "
+    "(first-order block Jacobian, ILU(0)-preconditioned FGMRES, adaptive CFL: 3 decades in a few inner iterations "
+    "at a flutter time step, docs/aero.md)", typ="String")
 par("numerics.threads", "1", None, "threads of the flow solver (results do not depend on it)", typ="Integer",
     extra='min="1"')
 par("output.directory", "", None, "directory for VTU snapshots and the surface-pressure CSV (empty: none)",

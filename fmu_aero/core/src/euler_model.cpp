@@ -47,8 +47,9 @@ RigidTransform transform(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
 
 EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullptr), mesh_(std::move(mesh)) {
   const EulerOptions& e = cfg.euler;
-  if (e.linear_solver != "lusgs")
-    throw ConfigurationError("parameter 'numerics.linear_solver' = '" + e.linear_solver + "' is unknown; use lusgs");
+  if (e.linear_solver != "lusgs" && e.linear_solver != "implicit")
+    throw ConfigurationError("parameter 'numerics.linear_solver' = '" + e.linear_solver +
+                             "' is unknown; use lusgs or implicit");
   if (e.order != 1 && e.order != 2)
     throw ConfigurationError("parameter 'numerics.order' = " + std::to_string(e.order) + " must be 1 or 2");
   if (e.threads < 1)
@@ -101,6 +102,7 @@ SolverOptions EulerModel::solverOptions() const {
   opt.cfl_inner = e.cfl_inner;
   opt.threads = e.threads;
   opt.ref_length = cfg_.reference.c;
+  opt.linear_solver = e.linear_solver == "implicit" ? LinearSolverKind::BlockImplicit : LinearSolverKind::LuSgs;
   return opt;
 }
 

@@ -217,3 +217,37 @@ TEST(AeroFmuEuler, InvertedCellIsADiscardNamingTheCell) {
   EXPECT_EQ(f.outputs(), expected);
   fmi2FreeFMUstate(f.c, &saved);
 }
+
+// numerics.linear_solver = implicit: the block-implicit inner solver through the FMU reaches
+// the asked 3 decades in fewer inner iterations than LU-SGS, and both give the same loads to
+// the inner-iteration tolerance.
+TEST(AeroFmuEuler, ImplicitInnerSolverConvergesInFewerIterations) {
+  const double h = 2e-4;
+  struct Run {
+    std::vector<double> C_L;
+    int inner = 0;
+    double worst_drop = 1e9;
+  };
+  auto run = [&](const char* solver) {
+    Run r;
+    Fmu f;
+    flapWing(f, 0, 200);
+    EXPECT_EQ(f.setString(vr::numerics_linear_solver, solver), fmi2OK);
+    EXPECT_EQ(f.setInt(vr::numerics_max_inner_iterations, 100), fmi2OK);
+    EXPECT_EQ(f.exit(), fmi2OK) << f.log.all();
+    for (int s = 0; s < 3; ++s) {
+      EXPECT_EQ(f.setReal(vr::theta, 0.2 * kDeg * (s + 1)), fmi2OK);
+      EXPECT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
+      r.C_L.push_back(f.real(vr::C_L));
+      r.inner += f.integer(vr::inner_iterations);
+      r.worst_drop = std::min(r.worst_drop, f.real(vr::residual_drop));
+    }
+    return r;
+  };
+  const Run lusgs = run("lusgs"), implicit = run("implicit");
+  std::printf("inner iterations of 3 steps: lusgs %d (worst drop %.2f), implicit %d (worst drop %.2f)\n", lusgs.inner,
+              lusgs.worst_drop, implicit.inner, implicit.worst_drop);
+  EXPECT_GE(implicit.worst_drop, 3.0);
+  EXPECT_LT(3 * implicit.inner, lusgs.inner);  // 19 vs 92 when written
+  for (int s = 0; s < 3; ++s) EXPECT_NEAR(implicit.C_L[s] / lusgs.C_L[s], 1.0, 1e-3) << "step " << s;
+}

@@ -46,6 +46,11 @@ class Fmu {
     EXPECT_EQ(fmi2GetReal(c, &r, 1, &v), fmi2OK);
     return v;
   }
+  int integer(fmi2ValueReference r) {
+    fmi2Integer v = -1;
+    EXPECT_EQ(fmi2GetInteger(c, &r, 1, &v), fmi2OK);
+    return v;
+  }
   fmi2Status setReal(fmi2ValueReference r, double v) { return fmi2SetReal(c, &r, 1, &v); }
   fmi2Status setInt(fmi2ValueReference r, int v) { return fmi2SetInteger(c, &r, 1, &v); }
   fmi2Status setBool(fmi2ValueReference r, bool v) {
