@@ -158,7 +158,7 @@ class Structure : public Model {
     if (path != loadedPath_) {
       try {
         file_ = st::readModalModel(path);
-      } catch (const std::exception& e) {
+      } catch (const flexflight::ConfigurationError& e) {  // a FileError; out of memory stays fatal
         throw Error(std::string("model_file: ") + e.what());
       }
       loadedPath_ = path;

@@ -130,7 +130,7 @@ void Wall::transferModes(const WallSpec& spec) {
   modal::ModalModel file;
   try {
     file = modal::readModalModel(spec.modal_file);
-  } catch (const std::exception& e) {
+  } catch (const ConfigurationError& e) {  // a FileError; out of memory stays fatal
     throw ConfigurationError(std::string("modal_file: ") + e.what());
   }
   if (spec.n_modes < 0 || spec.n_modes > file.nModes())

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "beam_fixture.hpp"
+#include "flexflight/errors.hpp"
 #include "flexflight/structure/fe_input.hpp"
 #include "flexflight/modal/modal_model.hpp"
 #include "flexflight/structure/mode_import.hpp"
@@ -108,6 +109,28 @@ TEST(ModalFile, BadFilesNameFileAndLine) {
     FAIL();
   } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+}
+
+// A bad or missing input file is a ConfigurationError (flexflight/errors.hpp): the cores add
+// context by catching ConfigurationError, which must not let a FileError through.
+TEST(ModalFile, FileErrorsAreConfigurationErrors) {
+  const std::string bad = tmp("config_error.modal"), fe = tmp("config_error.fe");
+  writeText(bad, "flexflight-modal 3\n");
+  writeText(fe, "flexflight-fe 1\nnod 1 0 0 0\n");
+  for (const std::string& path : {bad, tmp("no_such_file.modal")}) {
+    try {
+      readModalModel(path);
+      FAIL() << path;
+    } catch (const flexflight::ConfigurationError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  try {
+    readFeInput(fe);
+    FAIL() << fe;
+  } catch (const flexflight::ConfigurationError& e) {
+    EXPECT_NE(std::string(e.what()).find(fe + ":2:"), std::string::npos) << e.what();
   }
 }
 

@@ -8,11 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/errors.hpp"
+
 namespace flexflight::modal {
 
-// A file error: what() reads "<file>:<line>: <what is wrong>".
-struct FileError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// A file error: what() reads "<file>:<line>: <what is wrong>". A bad input file is a
+// configuration the model cannot run with (flexflight/errors.hpp): the FMUs map it to fmi2Error,
+// and a core adds context by catching ConfigurationError without also catching std::bad_alloc.
+struct FileError : ConfigurationError {
+  using ConfigurationError::ConfigurationError;
 };
 
 // Lumped mass of a node: translational mass and rotary inertia about the node (the file's axes).
