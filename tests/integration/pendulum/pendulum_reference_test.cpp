@@ -180,9 +180,13 @@ TEST(PendulumReference, StiffenedCoSimulationMatchesTheNonlinearCalculixReferenc
   EXPECT_LE(eOn.rms, 0.05 * std::fabs(peakRef.second));
   EXPECT_LE(std::fabs(eOn.peak), 0.02);
   EXPECT_LE(std::fabs(eOn.tVertical), 1e-3);
-  // Measured (docs/validation.md): RMS 1.1 % of the first peak, peak -0.22 %, time to the
+  // Measured (docs/validation.md): RMS 0.45 % of the first peak, peak -0.40 %, time to the
   // vertical +1.5e-4 s. Without stiffening the error over the 1.5 s is larger (RMS 19 %: shown,
   // the reason for the feature).
+  EXPECT_LE(eOn.rms, 0.01 * std::fabs(peakRef.second));
+  EXPECT_LE(std::fabs(eOn.peak), 0.008);
+  EXPECT_LE(std::fabs(eOn.tVertical), 3e-4);
+  EXPECT_LE(eOn.maxEarly, 3e-4);
   EXPECT_GT(eOff.rms, 5 * eOn.rms);
   EXPECT_GT(eOff.rms, 0.05 * std::fabs(peakRef.second));
 }

@@ -58,8 +58,8 @@ TEST(SpinUpBeam, StiffenedModalModelMatchesTheNonlinearCalculixReference) {
   std::printf("  stiffening off: |w_tip| > 100 m (diverged) at t = %.2f s (RMS error up to then %.3g m)\n", tEnd[0],
               rms[0]);
   EXPECT_GT(maxRef, 0.1);  // the case bends the beam
-  // Measured 0.44 % (RMS) and 1.14 % (max) of the peak (docs/validation.md); asserted at 2x.
-  EXPECT_LE(rms[1], 0.009 * maxRef);
-  EXPECT_LE(maxErr[1], 0.023 * maxRef);
+  // Measured 0.23 % (RMS) and 0.72 % (max) of the peak (docs/validation.md); asserted at 2x.
+  EXPECT_LE(rms[1], 0.005 * maxRef);
+  EXPECT_LE(maxErr[1], 0.015 * maxRef);
   EXPECT_LT(tEnd[0], t.back());  // the linear model runs away (shown, not a feature)
 }
