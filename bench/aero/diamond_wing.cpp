@@ -8,7 +8,9 @@
 // usage: diamond_wing <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C]
 //                     [--cfl-max C] [--growth G] [--tol T] [--csv file] [--threads 1,2]
 //                     [--sweep levels|blocks] [--no-limiter] [--venkat-k K]
-//                     [--linear lusgs|implicit] [--krylov-tol T]
+//                     [--linear lusgs|implicit] [--krylov-tol T] [--wall-csv file]
+// --wall-csv writes the body's wall vertices (x, y, z, p, area vector S): the pressure behind the
+// drag, e.g. at the sharp edges (docs/aero.md).
 // --linear implicit: the block-implicit solver (ILU(0)/FGMRES) with its adaptive CFL from the
 // same initial CFL; the CPU time (user + sys of the process, all threads) is reported beside the
 // wall time, which a shared machine makes meaningless.
@@ -83,7 +85,7 @@ int run(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: %s <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C] [--cfl-max C]"
                  " [--growth G] [--tol T] [--csv file] [--threads 1,2] [--sweep levels|blocks]"
-                 " [--no-limiter] [--venkat-k K]\n",
+                 " [--no-limiter] [--venkat-k K] [--wall-csv file]\n",
                  argv[0]);
     return 2;
   }
@@ -91,7 +93,7 @@ int run(int argc, char** argv) {
   SolverOptions opt;  // Roe, second order, Venkatakrishnan, LU-SGS
   int max_iter = 3000;
   double orders = 8, tol = 1e-3;
-  std::string csv;
+  std::string csv, wall_csv;
   std::vector<int> threads{1, 2};
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -115,6 +117,8 @@ int run(int argc, char** argv) {
       opt.venkat_K = std::atof(arg(k, argc, argv));
     else if (a == "--csv")
       csv = arg(k, argc, argv);
+    else if (a == "--wall-csv")
+      wall_csv = arg(k, argc, argv);
     else if (a == "--krylov-tol")
       opt.krylov_tolerance = std::atof(arg(k, argc, argv));
     else if (a == "--linear") {
@@ -216,6 +220,19 @@ int run(int argc, char** argv) {
       for (const Sample& h : rr.hist)
         f << h.iteration << ',' << h.wall << ',' << h.residual << ',' << h.cfl << ',' << h.Fx << ',' << h.Fy << ','
           << h.Fz << '\n';
+    }
+    if (!wall_csv.empty() && runs.empty()) {
+      std::ofstream f(wall_csv);
+      f << "x,y,z,p,Sx,Sy,Sz\n";
+      f.precision(12);
+      const DualMesh& d = s.dual();
+      const int body = s.geometry().mesh().marker("body");
+      for (int b = 0; b < d.n_bvert; ++b) {
+        if (d.bv_marker[b] != body) continue;
+        const int i = d.bv_node[b];
+        f << d.xyz[3 * i] << ',' << d.xyz[3 * i + 1] << ',' << d.xyz[3 * i + 2] << ',' << s.pressure(i) << ','
+          << d.bv_S[3 * b] << ',' << d.bv_S[3 * b + 1] << ',' << d.bv_S[3 * b + 2] << '\n';
+      }
     }
     runs.push_back(std::move(rr));
   }

@@ -11,7 +11,7 @@ set(AERO_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshes)
 set(AERO_GEO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/geo)
 file(MAKE_DIRECTORY ${AERO_MESH_DIR})
 set(aero_meshes "")
-# aero_mesh(<output name> <geo> [binary] [dim] [setnumber args...])
+# aero_mesh(<output name> <geo (in geo/ or an absolute path)> [BINARY] [setnumber args...])
 function(aero_mesh name geo)
   set(extra ${ARGN})
   set(fmt -format msh41)
@@ -21,9 +21,12 @@ function(aero_mesh name geo)
     list(APPEND fmt -bin)
   endif()
   set(out ${AERO_MESH_DIR}/${name}.msh)
+  if(NOT IS_ABSOLUTE ${geo})
+    set(geo ${AERO_GEO_DIR}/${geo})
+  endif()
   add_custom_command(OUTPUT ${out}
-    COMMAND ${GMSH_EXECUTABLE} -3 ${AERO_GEO_DIR}/${geo} ${fmt} ${extra} -o ${out} > ${AERO_MESH_DIR}/${name}.log
-    DEPENDS ${AERO_GEO_DIR}/${geo} VERBATIM)
+    COMMAND ${GMSH_EXECUTABLE} -3 ${geo} ${fmt} ${extra} -o ${out} > ${AERO_MESH_DIR}/${name}.log
+    DEPENDS ${geo} VERBATIM)
   set(aero_meshes ${aero_meshes} ${out} PARENT_SCOPE)
 endfunction()
 
@@ -52,6 +55,11 @@ aero_mesh(plate_coarse plate.geo -setnumber h 0.1)
 aero_mesh(blayer blayer.geo)
 # AGARD 445.6 wing (block-implicit solver, test_implicit.cpp): coarse for CI.
 aero_mesh(agard445 agard445.geo -setnumber hb 0.02 -setnumber hf 0.4 BINARY)
+# The 2D section of the M 2 diamond wing benchmark (bench/aero/diamond_slab.geo, one copy of the
+# geometry for the benchmark and the test), uniform and refined at the sharp edges.
+set(slab_geo ${PROJECT_SOURCE_DIR}/bench/aero/diamond_slab.geo)
+aero_mesh(diamond_slab ${slab_geo} -setnumber hb 0.025 -setnumber hf 0.1 BINARY)
+aero_mesh(diamond_slab_edges ${slab_geo} -setnumber hb 0.025 -setnumber hf 0.1 -setnumber edges 1 BINARY)
 # Manufactured-solution grid sequences (test_mms.cpp): unit cube, tetrahedra and mixed cells.
 foreach(N 8 16 32)
   aero_mesh(mms_tet_${N} cube.geo -setnumber N ${N} -setnumber cells 0 BINARY)
@@ -92,7 +100,8 @@ add_executable(aero_flow_tests
   test_unsteady.cpp
   test_conservation.cpp
   test_rest.cpp
-  test_mms.cpp)
+  test_mms.cpp
+  test_diamond_slab.cpp)
 add_executable(aero_ale_tests
   test_ale.cpp
   test_partition.cpp)

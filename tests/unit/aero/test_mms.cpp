@@ -308,6 +308,12 @@ TEST(AeroMmsFine, FirstOrderSolutionOnUniformHexahedra) {
   EXPECT_GE(p1.solution, 0.85);
 }
 
+TEST(AeroMmsFine, FirstOrderSolutionOnFinerUnstructuredTetrahedra) {
+  const Sequence q{"finer unstructured tetrahedra", {"mms_tet_4.msh", "mms_tet_5.msh", "mms_tet_6.msh"}};
+  const Orders p1 = observedOrders(q, 1);
+  EXPECT_GE(p1.solution, 0.85);
+}
+
 TEST(AeroMmsFine, SecondOrderOnFinerUnstructuredTetrahedra) {
   const Sequence q{"finer unstructured tetrahedra", {"mms_tet_4.msh", "mms_tet_5.msh", "mms_tet_6.msh"}};
   const Orders p2 = observedOrders(q, 2);

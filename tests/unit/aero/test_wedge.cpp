@@ -9,26 +9,14 @@
 
 #include "flexflight/aero/output.hpp"
 #include "flexflight/aero/solver.hpp"
+#include "gas_dynamics.hpp"
 
 using namespace flexflight::aero;
+using flexflight::aero::test::shockAngle;
 
 namespace {
 std::string meshPath(const std::string& name) { return std::string(AERO_MESH_DIR) + "/" + name; }
 constexpr double kGamma = 1.4;
-
-// Weak oblique-shock angle for Mach M and deflection theta (theta-beta-M relation, bisection).
-double shockAngle(double M, double theta) {
-  auto f = [&](double b) {
-    return 2 / std::tan(b) * (M * M * std::sin(b) * std::sin(b) - 1) /
-               (M * M * (kGamma + std::cos(2 * b)) + 2) - std::tan(theta);
-  };
-  double lo = std::asin(1 / M) + 1e-9, hi = lo + 0.5;  // weak branch below max deflection
-  for (int k = 0; k < 200; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 // x where the pressure first rises through p_mid along y = y0 on the z = 0 symmetry triangles.
 double shockX(const Solver& s, double y0, double p_mid) {
@@ -79,7 +67,7 @@ Solver makeWedge(FluxScheme scheme, SweepParallel sweep = SweepParallel::Levels,
 void checkWedge(Solver& s, double& p_ratio, double& beta_deg, double M = 2.0) {
   const double theta = 10 * M_PI / 180;
   const double beta = shockAngle(M, theta);
-  const double p2 = 1 + 2 * kGamma / (kGamma + 1) * (M * M * std::sin(beta) * std::sin(beta) - 1);
+  const double p2 = flexflight::aero::test::shockPressureRatio(M, beta);
   const double p_inf = s.freeStream().p;
   // Ramp pressure away from the corner and the outflow.
   const Mesh& m = s.mesh();

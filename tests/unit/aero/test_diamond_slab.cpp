@@ -1,0 +1,68 @@
+// Drag of the M 2 diamond wing benchmark's 2D section (bench/aero/diamond_slab.geo: the 4 %
+// diamond airfoil through a slab with symmetry planes on both sides) against exact
+// shock-expansion theory, independent of any CFD code. The drag error of this vertex-centred
+// scheme is first order in the cell size at the sharp edges: the one node at the leading edge
+// has a control volume straddling the attached shock, so the jump is smeared over about a cell
+// downstream of the edge (docs/aero.md, "Drag at sharp edges"). Refining there alone removes most
+// of it, which is what the second case checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "flexflight/aero/solver.hpp"
+#include "gas_dynamics.hpp"
+
+using namespace flexflight::aero;
+
+namespace {
+std::string meshPath(const std::string& name) {
+  return std::string(AERO_MESH_DIR) + "/" + name;
+}
+constexpr double kSlabWidth = 0.1;  // diamond_slab.geo's default w [m]
+
+// Relative drag error against shock-expansion theory on one slab mesh (the benchmark's flow:
+// p = 1, rho = 1.4, |U| = 2, drag = Fx with p_ref = 1).
+double slabDragError(const std::string& mesh) {
+  FreeStream inf;
+  inf.rho = 1.4;
+  inf.V = {2.0, 0.0, 0.0};
+  inf.p = 1.0;
+  Solver s(readGmsh(meshPath(mesh)), SolverOptions{}, inf);
+  s.setBoundary("inlet", BoundaryKind::SupersonicInflow);
+  s.setBoundary("outlet", BoundaryKind::SupersonicOutflow);
+  s.setBoundary("symmetry", BoundaryKind::Symmetry);
+  s.setBoundary("farfield", BoundaryKind::FarField);
+  s.setBoundary("body", BoundaryKind::SlipWall);
+  s.initializeFreeStream();
+  const auto r = s.solveSteady(1500, 7);
+  EXPECT_TRUE(r.converged) << mesh;
+  const Loads L = s.loads({"body"}, {0, 0, 0}, inf.p);
+  const double exact = test::diamondDragPerSpan(2.0, 0.04) * inf.p * kSlabWidth;
+  const double err = L.force[0] / exact - 1;
+  std::printf("%s: %d nodes, %d iterations, drag %.6e, shock-expansion theory %.6e, error %+.3f %%\n", mesh.c_str(),
+              s.dual().n_nodes, r.iterations, L.force[0], exact, 100 * err);
+  return err;
+}
+}  // namespace
+
+TEST(AeroDiamondSlab, ShockExpansionTheory) {
+  // The reference itself: against linear theory, Cd = 4 (t/c)^2 / sqrt(M^2 - 1), within its
+  // O(t/c) error, and the value written in docs/aero.md (q = 2.8, half wing span 0.5).
+  const double D = test::diamondDragPerSpan(2.0, 0.04);
+  const double linear = 4 * 0.04 * 0.04 / std::sqrt(3.0) * 0.5 * 1.4 * 4;
+  EXPECT_NEAR(D / linear, 1.00073, 1e-4);
+  EXPECT_NEAR(0.5 * D, 5.17684e-3, 1e-8);
+}
+
+TEST(AeroDiamondSlab, DragAgainstShockExpansionTheory) {
+  // Same body and far sizes (hb 0.025, hf 0.1: the 50k wing's): uniform -1.39 %, with cells of
+  // hb / 3 within hb / 3 of the edges -0.54 % (2,672 and 2,933 nodes, docs/aero.md).
+  const double uniform = slabDragError("diamond_slab.msh");
+  const double edges = slabDragError("diamond_slab_edges.msh");
+  EXPECT_LT(uniform, -0.007);  // the edge deficit: drag low, not high
+  EXPECT_GT(uniform, -0.02);
+  EXPECT_LT(std::fabs(edges), 0.008);
+  EXPECT_GT(std::fabs(uniform), 2 * std::fabs(edges));  // the error sits at the edges
+}
