@@ -9,6 +9,10 @@
 //                     [--cfl-max C] [--growth G] [--tol T] [--csv file] [--threads 1,2]
 //                     [--sweep levels|blocks] [--no-limiter] [--venkat-k K]
 //                     [--linear lusgs|implicit] [--krylov-tol T] [--wall-csv file]
+//                     [--wall-pressure reconstructed|nodal]
+// --wall-pressure: how the drag integrates the wall pressure (WallPressure in solver.hpp; the
+// default, reconstructed, halves the first-order error at the sharp edges; nodal is the force
+// the scheme's wall flux applies). Both drags are printed.
 // --wall-csv writes the body's wall vertices (x, y, z, p, area vector S): the pressure behind the
 // drag, e.g. at the sharp edges (docs/aero.md).
 // --linear implicit: the block-implicit solver (ILU(0)/FGMRES) with its adaptive CFL from the
@@ -85,7 +89,8 @@ int run(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: %s <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C] [--cfl-max C]"
                  " [--growth G] [--tol T] [--csv file] [--threads 1,2] [--sweep levels|blocks]"
-                 " [--no-limiter] [--venkat-k K] [--wall-csv file]\n",
+                 " [--no-limiter] [--venkat-k K] [--linear lusgs|implicit] [--krylov-tol T] [--wall-csv file]"
+                 " [--wall-pressure reconstructed|nodal]\n",
                  argv[0]);
     return 2;
   }
@@ -94,6 +99,7 @@ int run(int argc, char** argv) {
   int max_iter = 3000;
   double orders = 8, tol = 1e-3;
   std::string csv, wall_csv;
+  WallPressure wall_pressure = WallPressure::Reconstructed;
   std::vector<int> threads{1, 2};
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -119,6 +125,14 @@ int run(int argc, char** argv) {
       csv = arg(k, argc, argv);
     else if (a == "--wall-csv")
       wall_csv = arg(k, argc, argv);
+    else if (a == "--wall-pressure") {
+      const std::string v = arg(k, argc, argv);
+      if (v != "reconstructed" && v != "nodal") {
+        std::fprintf(stderr, "diamond_wing: --wall-pressure '%s' unknown, use reconstructed or nodal\n", v.c_str());
+        return 2;
+      }
+      wall_pressure = v == "nodal" ? WallPressure::Nodal : WallPressure::Reconstructed;
+    }
     else if (a == "--krylov-tol")
       opt.krylov_tolerance = std::atof(arg(k, argc, argv));
     else if (a == "--linear") {
@@ -189,7 +203,7 @@ int run(int argc, char** argv) {
     rr.setup_wall = std::chrono::duration<double>(t1 - t0).count();
     rr.rss_growth_kib = statusKiB("VmRSS:") - rssa;
     const auto res = s.solveSteady(max_iter, orders, [&](const IterationRecord& r) {
-      const Loads L = s.loads({"body"}, {0, 0, 0}, inf.p);
+      const Loads L = s.loads({"body"}, {0, 0, 0}, inf.p, wall_pressure);
       const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       rr.hist.push_back({r.iteration, w, cpuSeconds() - c1, r.residual, r.cfl, L.force[0], L.force[1], L.force[2]});
     });
@@ -210,6 +224,9 @@ int run(int argc, char** argv) {
         settled.wall + rr.setup_wall + read_wall);
     std::printf("  CPU (user+sys, all threads): %.2f s to the end, %.2f s to the settled drag; load %s\n",
                 rr.hist.back().cpu, settled.cpu, loadAverage().c_str());
+    std::printf("  wall pressure: nodal Fx = %.6e, reconstructed Fx = %.6e\n",
+                s.loads({"body"}, {0, 0, 0}, inf.p, WallPressure::Nodal).force[0],
+                s.loads({"body"}, {0, 0, 0}, inf.p, WallPressure::Reconstructed).force[0]);
     std::printf("  memory: solver+mesh copy RSS growth %.0f B per cell (at set-up); linear solver %.0f B per cell\n",
                 1024.0 * rr.rss_growth_kib / cells, double(s.linearSolverBytes()) / cells);
     std::fflush(stdout);

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Drag error against cost for the M 2 diamond wing (bench/aero/run_drag_study.sh writes the CSVs).
 
-usage: drag_study.py <drag_openfoam.csv> <drag_core.csv> [--png out.png] [--slab-width w]
+usage: drag_study.py <drag dir>... [--png out.png] [--csv results.csv]
+(<build>/drag of run_drag_study.sh: its drag_openfoam.csv, drag_core.csv and run logs)
 
 Per solver and mesh family: a Richardson reference F_inf from F(h) = F_inf + C h^p over the three
 finest meshes (h = unknowns^(-1/3), p solved for; p = 1 assumed as well where the observed p is
@@ -10,6 +11,8 @@ The slab families (the 2D section) are compared with exact shock-expansion theor
 """
 import csv
 import math
+import os
+import re
 import sys
 
 GAMMA, M1, THICK = 1.4, 2.0, 0.04  # the peer case: p = 1, rho = 1.4, |U| = 2
@@ -40,6 +43,21 @@ def shock_expansion_drag_per_span():
     return 2 * (p2 - p3) * THICK / 2  # two sides, each face rises t/2
 
 
+def tip_factor_linear(n=2000):
+    """3D / 2D thickness drag of the rectangular half wing (span 0.5, chord 1) in linear
+    supersonic theory: in the Mach cone from the tip's leading edge of each wedge (the diamond is
+    three: +t at x = 0, -2t at 0.5, +t at 1) the 2D perturbation is reduced by
+    1/2 + asin(beta y' / xi) / pi (y' inboard of the tip, xi behind the wedge's start)."""
+    import numpy as np
+    beta = math.sqrt(M1 * M1 - 1)
+    F = lambda s: np.where(s >= 1, 1.0, 0.5 + np.arcsin(np.minimum(s, 1)) / np.pi)
+    x = (np.arange(n) + 0.5) / n
+    X, Y = np.meshgrid(x, 0.5 * x)
+    u = F(beta * Y / X)
+    u = np.where(X > 0.5, u - 2 * F(beta * Y / np.maximum(X - 0.5, 1e-12)), u)
+    return float(np.mean(u * np.where(X < 0.5, 1.0, -1.0)))
+
+
 def richardson(h, F):
     """F_inf, p from three (h, F) pairs, h decreasing; None where the sequence is not monotone."""
     (h1, f1), (h2, f2), (h3, f3) = zip(h, F)
@@ -66,71 +84,159 @@ def fixed_order(h, F, p):
     return f3 + (f3 - f2) / ((h2 / h3)**p - 1)
 
 
-def read(path):
-    with open(path) as f:
-        return [r for r in csv.DictReader(f) if r.get('Fx') not in (None, '', 'nan')]
+CORE_COLUMNS = ('solver family size cells control_volumes unknowns Fx iterations cpu_s peak_rss_kB load_before '
+                'load_after date command').split()
+
+
+def read_rows(d):
+    """Rows of <d>/drag_openfoam.csv and <d>/drag_core.csv, with the CPU time to a settled drag."""
+    rows = []
+    for name in ('drag_openfoam.csv', 'drag_core.csv'):
+        path = os.path.join(d, name)
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            lines = list(csv.reader(f))
+        for v in lines[1:]:
+            if len(v) == len(lines[0]):
+                r = dict(zip(lines[0], v))
+            elif name == 'drag_core.csv':
+                # rows of earlier versions of the script: no family (wing), no iteration count
+                if len(v) == len(CORE_COLUMNS) - 2:
+                    v = v[:1] + ['wing'] + v[1:6] + [''] + v[6:]
+                elif len(v) == len(CORE_COLUMNS) - 1:
+                    v = v[:7] + [''] + v[7:]
+                r = dict(zip(CORE_COLUMNS, v))
+            else:
+                r = dict(zip(lines[0], v))
+            if r.get('Fx') in (None, '', 'nan'):
+                continue
+            r['family'] = r.get('family') or 'wing'
+            r['frac'] = settled_fraction(d, r)
+            r['cpu_settled_s'] = float(r['cpu_s']) * r['frac']
+            rows.append(r)
+            if r.get('Fx_nodal'):  # the same run, drag from the nodal wall pressure
+                rows.append(dict(r, Fx=r['Fx_nodal'], family=r['family'] + ' nodal p'))
+    return rows
+
+
+def settled_fraction(d, r, tol=1e-3):
+    """Share of the run's steps until Fx stays within tol of its final value (the README's
+    criterion): OpenFOAM from the forces file (every 10 steps), the core from its log."""
+    if r['solver'] == 'openfoam':
+        path = os.path.join(d, f"of_{r['size']}", 'postProcessing', 'forces', '0', 'force.dat')
+        fx = []
+        with open(path) as f:
+            for line in f:
+                if not line.startswith('#'):
+                    fx.append(float(line.replace('(', ' ').replace(')', ' ').split()[1]))
+        k = len(fx)
+        while k > 0 and abs(fx[k - 1] - fx[-1]) <= tol * abs(fx[-1]):
+            k -= 1
+        return min(1.0, (k + 1) / len(fx))
+    tag = {'--no-limiter': '_nolim', 'ybox': '_ybox1'}
+    suffix = next((v for key, v in tag.items() if key in r.get('command', '')), '')
+    fam = r['family'].replace(' nodal p', '')
+    for log in (f"core_{fam}_{r['size']}{suffix}.log", f"core_{r['size']}.log"):
+        path = os.path.join(d, log)
+        if os.path.exists(path):
+            text = open(path).read()
+            n = re.search(r'(\d+) iterations \(', text)
+            k = re.search(r'settled within [^ ]+ % at iteration (\d+)', text)
+            if n and k:
+                r['iterations'] = n.group(1)
+                return int(k.group(1)) / int(n.group(1))
+    return 1.0
 
 
 def main(argv):
-    if len(argv) < 3:
+    args = [a for a in argv[1:] if not a.startswith('--')]
+    opts = dict(zip(argv[1::1], argv[2::1]))
+    if not args:
         sys.exit(__doc__)
-    png = argv[argv.index('--png') + 1] if '--png' in argv else None
-    w = float(argv[argv.index('--slab-width') + 1]) if '--slab-width' in argv else 0.1
-    rows = read(argv[1]) + read(argv[2])
+    png, out_csv = opts.get('--png'), opts.get('--csv')
+    args = [a for a in args if a not in (png, out_csv)]
+    w = 0.1  # diamond_slab.geo's width
+    rows = [r for d in args for r in read_rows(d)]
     D2 = shock_expansion_drag_per_span()
+    tip = tip_factor_linear()
+    wing_ref = 0.5 * D2 * tip
     print(f"shock-expansion theory: 2D drag per unit span {D2:.6e}; half wing (span 0.5) {0.5 * D2:.6e}; "
-          f"slab (span {w}) {w * D2:.6e}")
+          f"slab (span {w}) {w * D2:.6e}; linear-theory tip factor {tip:.5f}: half wing {wing_ref:.6e}")
     groups = {}
     for r in rows:
-        fam = r.get('family') or 'wing'
-        groups.setdefault((r['solver'], fam), []).append(r)
-    series = {}
+        tag = ' no limiter' if '--no-limiter' in r.get('command', '') else (
+            ' ybox 1' if 'ybox' in r.get('command', '') else '')
+        groups.setdefault((r['solver'], r['family'] + tag), []).append(r)
+    series, table = {}, []
     for (solver, fam), rs in sorted(groups.items()):
         rs.sort(key=lambda r: int(r['unknowns']))
         n = [int(r['unknowns']) for r in rs]
         cells = [int(r['cells']) for r in rs]
         F = [float(r['Fx']) for r in rs]
-        cpu = [float(r['cpu_s']) for r in rs]
+        cpu = [r['cpu_settled_s'] for r in rs]
         h = [x**(-1 / 3) for x in n]
         exact = w * D2 if fam.startswith('slab') else None
         ref, label = exact, 'shock-expansion theory'
         if len(F) >= 3:
             rich = richardson(h[-3:], F[-3:])
             p1 = fixed_order(h, F, 1.0)
-            if rich and 0.5 <= rich[1] <= 3:
-                print(f"{solver} {fam}: Richardson (3 finest) F_inf = {rich[0]:.6e}, observed order {rich[1]:.2f};"
-                      f" first-order extrapolation {p1:.6e}")
-            else:
-                print(f"{solver} {fam}: 3 finest give no order in [0.5, 3] ({rich}); first-order extrapolation"
-                      f" {p1:.6e}")
+            ok = rich and 0.5 <= rich[1] <= 3
+            print(f"{solver} {fam}: Richardson (3 finest) " +
+                  (f"F_inf = {rich[0]:.6e}, observed order {rich[1]:.2f}" if ok else f"gives no order in [0.5, 3]") +
+                  f"; first-order extrapolation of the 2 finest {p1:.6e}")
             if ref is None:
-                ref, label = (rich[0], f'Richardson p={rich[1]:.2f}') if rich and 0.5 <= rich[1] <= 3 else (
-                    p1, 'Richardson p=1')
+                ref, label = (rich[0], f'Richardson, p = {rich[1]:.2f}') if ok else (p1, 'Richardson, p = 1')
+        common = w * D2 if fam.startswith('slab') else wing_ref
         for r, ni, ci, f, c in zip(rs, n, cells, F, cpu):
-            err = f'{100 * (f / ref - 1):+.3f} %' if ref else ''
-            print(f"  {r['size']:>5} cells {ci:>7} unknowns {ni:>8} Fx {f:.6e} {err:>10} cpu {c:8.2f} s = "
-                  f"{1e6 * c / ni:7.1f} us/unknown, {1e6 * c / ci:7.1f} us/cell")
-        if ref:
-            series[(solver, fam)] = (n, cpu, [abs(f / ref - 1) for f in F], label)
+            err = f / ref - 1 if ref else float('nan')
+            print(f"  {r['size']:>5} cells {ci:>7} unknowns {ni:>8} Fx {f:.6e} {100 * err:+8.3f} % "
+                  f"(theory {100 * (f / common - 1):+7.3f} %) "
+                  f"cpu {float(r['cpu_s']):8.2f} s, to settled {c:8.2f} s = {1e6 * c / ni:7.1f} us/unknown, "
+                  f"{1e6 * c / ci:7.1f} us/cell")
+            table.append([solver, fam, r['size'], ci, ni, r['Fx'], f'{ref:.6e}' if ref else '', label,
+                          f'{100 * err:+.3f}', f'{100 * (f / common - 1):+.3f}', r['cpu_s'], f'{c:.2f}', f'{1e6 * c / ni:.1f}', f'{1e6 * c / ci:.1f}',
+                          r.get('steps') or r.get('iterations', ''), r['peak_rss_kB'], r['load_before'],
+                          r['load_after'], r['date'], r.get('command', '').strip()])
+        series[(solver, fam)] = (n, cpu, [abs(f / ref - 1) if ref else float('nan') for f in F], label,
+                                 [abs(f / common - 1) for f in F])
+    if out_csv:
+        with open(out_csv, 'w', newline='') as f:
+            f.write('# M 2 diamond wing drag study (bench/aero/run_drag_study.sh, drag_study.py); serial;\n'
+                    '# cpu = user + sys by /usr/bin/time -v; cpu_settled = cpu x share of steps until Fx stays '
+                    'within 0.1 % of its final value; loads = /proc/loadavg before and after\n')
+            wr = csv.writer(f)
+            wr.writerow(['solver', 'family', 'size', 'cells', 'unknowns', 'Fx', 'reference', 'reference_is',
+                         'error_percent', 'error_vs_theory_percent', 'cpu_s', 'cpu_settled_s', 'us_per_unknown', 'us_per_cell',
+                         'steps_or_iterations', 'peak_rss_kB', 'load_before', 'load_after', 'date', 'command'])
+            wr.writerows(table)
+        print('wrote', out_csv)
     if png and series:
         import matplotlib
         matplotlib.use('Agg')
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-        for (solver, fam), (n, cpu, e, label) in series.items():
-            name = f'{"rhoCentralFoam" if solver == "openfoam" else "this core"} {fam} (ref: {label})'
-            ax[0].loglog(cpu, e, 'o-', label=name)
-            ax[1].loglog(n, e, 'o-', label=name)
-        ax[0].set_xlabel('CPU time (user + sys) [s], serial')
-        ax[1].set_xlabel('unknowns (5 per cell / per control volume)')
-        for a in ax:
-            a.set_ylabel('|drag error|')
-            a.axhline(5e-3, color='gray', lw=0.8, ls='--')
-            a.grid(True, which='both', lw=0.3)
-        ax[0].legend(fontsize=7)
+        fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+        for (solver, fam), (n, cpu, e, label, ec) in series.items():
+            if fam.endswith(('no limiter', 'ybox 1')):
+                continue
+            name = f'{"rhoCentralFoam" if solver == "openfoam" else "this core"}, {fam}'
+            ax[0][0].loglog(cpu, e, 'o-', label=f'{name} (ref: {label})')
+            ax[0][1].loglog(n, e, 'o-', label=f'{name} (ref: {label})')
+            ax[1][0].loglog(cpu, ec, 'o-', label=name)
+            ax[1][1].loglog(n, ec, 'o-', label=name)
+        for row, what in ((0, 'against its own Richardson reference'),
+                          (1, 'against theory (wing: 2D shock-expansion x linear tip factor; slab: exact)')):
+            ax[row][0].set_xlabel('CPU time (user + sys) to a settled drag [s], serial, loaded machine')
+            ax[row][1].set_xlabel('unknowns (5 per cell / per control volume)')
+            for a in ax[row]:
+                a.set_ylabel('|drag error|')
+                a.set_title(what, fontsize=8)
+                a.axhline(5e-3, color='gray', lw=0.8, ls='--')
+                a.grid(True, which='both', lw=0.3)
+            ax[row][0].legend(fontsize=6.5)
         fig.suptitle('M 2 diamond wing, inviscid: drag error against cost', fontsize=10)
         fig.tight_layout()
-        fig.savefig(png, dpi=90)
+        fig.savefig(png, dpi=80)
         print('wrote', png)
 
 

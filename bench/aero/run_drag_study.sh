@@ -8,11 +8,12 @@
 # machine is shared, so CPU time (user + sys) is the cost, and the load averages are written beside
 # it. Results go to <build>/drag/drag_<solver>.csv (one row a run); bench/aero/drag_study.py
 # extrapolates (Richardson) and plots.
-# Sizes: 12k 25k 50k 100k 200k 400k 772k (default openfoam: 12k 25k 50k 100k; core: all), named
+# Sizes: 6k 12k 25k 50k 100k 200k 400k 772k (default openfoam: 12k 25k 50k 100k; core: all), named
 # by the wing's tetrahedra. The core's mesh family is FAMILY=wing (default), wing-edges (the same
 # geometry with edge_refine.geo), slab or slab-edges (the 2D section, diamond_slab.geo: exact
 # shock-expansion drag); CORE_OPTS and GMSH_OPTS (e.g. "-setnumber he 0.004") pass options on,
-# TAG names a variant's log.
+# TAG names a variant's log, DRAG_OUT replaces <build>/drag. Fx is the drag with the reconstructed
+# wall pressure (the driver's default), Fx_nodal with the nodal one (WallPressure, solver.hpp).
 set -e
 build=${1:?usage: run_drag_study.sh <build dir> [openfoam|core|all] [sizes...]}
 which=${2:-all}
@@ -21,15 +22,15 @@ here=$(cd "$(dirname "$0")" && pwd)
 case_dir=${DIAMOND_CASE:-$here/../../../shared/bench/diamond-wing-m2}
 geo="$case_dir/wing.geo"
 [ -f "$geo" ] || { echo "run_drag_study.sh: $geo not found; set DIAMOND_CASE=<folder with wing.geo>" >&2; exit 1; }
-out=$(cd "$build" && pwd)/drag
+out=${DRAG_OUT:-$(cd "$build" && pwd)/drag}
 mkdir -p "$out/meshes"
 
 sizes_of() { # h_body h_far for a size name
   case $1 in
-    12k) echo 0.0397 0.159 ;; 25k) echo 0.0315 0.126 ;; 50k) echo 0.025 0.1 ;;
+    6k) echo 0.05 0.2 ;; 12k) echo 0.0397 0.159 ;; 25k) echo 0.0315 0.126 ;; 50k) echo 0.025 0.1 ;;
     100k) echo 0.0198 0.079 ;; 200k) echo 0.015 0.065 ;; 400k) echo 0.0125 0.05 ;;
     772k) echo 0.0095 0.04 ;;
-    *) echo "run_drag_study.sh: size '$1' unknown (12k 25k 50k 100k 200k 400k 772k)" >&2; return 2 ;;
+    *) echo "run_drag_study.sh: size '$1' unknown (6k 12k 25k 50k 100k 200k 400k 772k)" >&2; return 2 ;;
   esac
 }
 geo_of() { # mesh family -> .geo: wing (the peer's), slab (its 2D section), *-edges (edge-refined)
@@ -90,17 +91,18 @@ run_core() { # $1 size
     $CORE_OPTS > "$log" 2>&1
   l1=$(load)
   # the driver's summary line: nodes, tets, settled Fx
-  local nodes tets fx its
+  local nodes tets fx its fx_nodal
   its=$(awk '/^threads 1:/{print $6; exit}' "$log")
   nodes=$(awk '/^mesh /{for(i=1;i<=NF;i++) if($i ~ /^nodes/){print $(i-1); exit}}' "$log")
   tets=$(awk '/^mesh /{for(i=1;i<=NF;i++) if($i ~ /^cells/){print $(i-1); exit}}' "$log")
   fx=$(awk '/drag Fx =/{print $4; exit}' "$log")
-  echo "core,$fam,$s,$tets,$nodes,$((5 * nodes)),$fx,$its,$(cpu_of "$log.time"),$l0,$l1,$(date -u +%FT%TZ),aero_diamond_wing $(git -C "$here" rev-parse --short HEAD) $CORE_OPTS $GMSH_OPTS" >> "$out/drag_core.csv"
+  fx_nodal=$(awk '/wall pressure: nodal Fx =/{sub(",", "", $6); print $6; exit}' "$log")
+  echo "core,$fam,$s,$tets,$nodes,$((5 * nodes)),$fx,$fx_nodal,$its,$(cpu_of "$log.time"),$l0,$l1,$(date -u +%FT%TZ),aero_diamond_wing $(git -C "$here" rev-parse --short HEAD) $CORE_OPTS $GMSH_OPTS" >> "$out/drag_core.csv"
   tail -1 "$out/drag_core.csv"
 }
 
 [ -f "$out/drag_openfoam.csv" ] || echo "solver,size,cells,unknowns,Fx,Fx_spread_t1.05_1.25,steps,cpu_s,peak_rss_kB,load_before,load_after,date,command" > "$out/drag_openfoam.csv"
-[ -f "$out/drag_core.csv" ] || echo "solver,family,size,cells,control_volumes,unknowns,Fx,iterations,cpu_s,peak_rss_kB,load_before,load_after,date,command" > "$out/drag_core.csv"
+[ -f "$out/drag_core.csv" ] || echo "solver,family,size,cells,control_volumes,unknowns,Fx,Fx_nodal,iterations,cpu_s,peak_rss_kB,load_before,load_after,date,command" > "$out/drag_core.csv"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); gmsh $(gmsh --version 2>&1)"
 case $which in
   openfoam) for s in ${@:-12k 25k 50k 100k}; do run_openfoam "$s"; done ;;

@@ -4,7 +4,8 @@
 // scheme is first order in the cell size at the sharp edges: the one node at the leading edge
 // has a control volume straddling the attached shock, so the jump is smeared over about a cell
 // downstream of the edge (docs/aero.md, "Drag at sharp edges"). Refining there alone removes most
-// of it, which is what the second case checks.
+// of it, which is what the second case checks; so does reconstructing the wall pressure to the
+// dual-face shares (WallPressure::Reconstructed).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,9 +23,13 @@ std::string meshPath(const std::string& name) {
 }
 constexpr double kSlabWidth = 0.1;  // diamond_slab.geo's default w [m]
 
-// Relative drag error against shock-expansion theory on one slab mesh (the benchmark's flow:
+struct DragErrors {
+  double nodal, reconstructed;  // relative, with WallPressure::Nodal / Reconstructed
+};
+
+// Relative drag errors against shock-expansion theory on one slab mesh (the benchmark's flow:
 // p = 1, rho = 1.4, |U| = 2, drag = Fx with p_ref = 1).
-double slabDragError(const std::string& mesh) {
+DragErrors slabDragErrors(const std::string& mesh) {
   FreeStream inf;
   inf.rho = 1.4;
   inf.V = {2.0, 0.0, 0.0};
@@ -38,12 +43,14 @@ double slabDragError(const std::string& mesh) {
   s.initializeFreeStream();
   const auto r = s.solveSteady(1500, 7);
   EXPECT_TRUE(r.converged) << mesh;
-  const Loads L = s.loads({"body"}, {0, 0, 0}, inf.p);
   const double exact = test::diamondDragPerSpan(2.0, 0.04) * inf.p * kSlabWidth;
-  const double err = L.force[0] / exact - 1;
-  std::printf("%s: %d nodes, %d iterations, drag %.6e, shock-expansion theory %.6e, error %+.3f %%\n", mesh.c_str(),
-              s.dual().n_nodes, r.iterations, L.force[0], exact, 100 * err);
-  return err;
+  const DragErrors e{s.loads({"body"}, {0, 0, 0}, inf.p, WallPressure::Nodal).force[0] / exact - 1,
+                     s.loads({"body"}, {0, 0, 0}, inf.p, WallPressure::Reconstructed).force[0] / exact - 1};
+  std::printf(
+      "%s: %d nodes, %d iterations, shock-expansion theory %.6e, drag error %+.3f %% (nodal wall "
+      "pressure), %+.3f %% (reconstructed)\n",
+      mesh.c_str(), s.dual().n_nodes, r.iterations, exact, 100 * e.nodal, 100 * e.reconstructed);
+  return e;
 }
 }  // namespace
 
@@ -57,12 +64,15 @@ TEST(AeroDiamondSlab, ShockExpansionTheory) {
 }
 
 TEST(AeroDiamondSlab, DragAgainstShockExpansionTheory) {
-  // Same body and far sizes (hb 0.025, hf 0.1: the 50k wing's): uniform -1.39 %, with cells of
-  // hb / 3 within hb / 3 of the edges -0.54 % (2,672 and 2,933 nodes, docs/aero.md).
-  const double uniform = slabDragError("diamond_slab.msh");
-  const double edges = slabDragError("diamond_slab_edges.msh");
-  EXPECT_LT(uniform, -0.007);  // the edge deficit: drag low, not high
-  EXPECT_GT(uniform, -0.02);
-  EXPECT_LT(std::fabs(edges), 0.008);
-  EXPECT_GT(std::fabs(uniform), 2 * std::fabs(edges));  // the error sits at the edges
+  // Same body and far sizes (hb 0.025, hf 0.1: the 50k wing's), 2,672 nodes uniform and 2,933
+  // with cells of hb / 3 within hb / 3 of the edges. Nodal wall pressure: -1.39 % and -0.54 %;
+  // reconstructed: -0.87 % and -0.18 % (docs/aero.md).
+  const DragErrors uniform = slabDragErrors("diamond_slab.msh");
+  const DragErrors edges = slabDragErrors("diamond_slab_edges.msh");
+  EXPECT_LT(uniform.nodal, -0.007);  // the edge deficit: drag low, not high
+  EXPECT_GT(uniform.nodal, -0.02);
+  EXPECT_LT(std::fabs(edges.nodal), 0.008);
+  EXPECT_GT(std::fabs(uniform.nodal), 2 * std::fabs(edges.nodal));  // the error sits at the edges
+  EXPECT_LT(std::fabs(uniform.reconstructed), 0.75 * std::fabs(uniform.nodal));
+  EXPECT_LT(std::fabs(edges.reconstructed), 0.003);
 }

@@ -61,6 +61,9 @@ class Reconstruction {
   double* limiterData() { return phi_.data(); }
   const std::vector<double>& gradients() const { return grad_; }
   const std::vector<double>& limiter() const { return phi_; }
+  /// Smallest / largest W over each node and its neighbours (kNVar per node).
+  const std::vector<double>& lowerBounds() const { return Wmin_; }
+  const std::vector<double>& upperBounds() const { return Wmax_; }
 
  private:
   ReconstructionOptions opt_;

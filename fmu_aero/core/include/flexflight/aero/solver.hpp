@@ -106,6 +106,16 @@ struct IterationRecord {
   int linear_iterations = 0;              ///< Krylov iterations of the update that led here
 };
 
+/// How Solver::loads integrates the wall pressure over each node's dual-face shares.
+/// Nodal: the node's pressure (the force the scheme's wall flux applies to the fluid).
+/// Reconstructed: the second-order scheme's own linear reconstruction (least-squares gradient
+/// of the last residual evaluation) to the centroid of each share, clipped to the pressures of
+/// the node and its neighbours. At a sharp edge the node's control volume straddles the
+/// attached shock or the expansion, and its pressure stands for both faces; the reconstruction
+/// halves the drag error of the M 2 diamond airfoil there (docs/aero.md, "Drag at sharp edges").
+/// First-order runs have no gradients: there it is Nodal.
+enum class WallPressure { Nodal, Reconstructed };
+
 struct Loads {
   Vec3 force{0, 0, 0};           ///< integrated pressure force on the body [N]
   Vec3 moment{0, 0, 0};          ///< about the reference point [N m]
@@ -189,7 +199,8 @@ class Solver {
   const std::vector<double>& residual();
   ResidualNorms residualNorms(const std::vector<double>& R) const;
 
-  Loads loads(const std::vector<std::string>& markers, const Vec3& ref_point, double p_ref) const;
+  Loads loads(const std::vector<std::string>& markers, const Vec3& ref_point, double p_ref,
+              WallPressure wall_pressure = WallPressure::Nodal) const;
 
   /// Where the solver's messages go (CFL cuts of the adaptive ramp); default: stderr.
   void setLog(std::function<void(const std::string&)> log) { log_ = std::move(log); }
