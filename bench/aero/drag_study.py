@@ -67,7 +67,7 @@ def richardson(h, F):
     def g(p):  # (f2 - f1) / (f3 - f2) as the model predicts it
         return (h1**p - h2**p) / (h2**p - h3**p) - (f2 - f1) / (f3 - f2)
 
-    lo, hi = 0.05, 8.0
+    lo, hi = 0.3, 6.0
     if g(lo) * g(hi) > 0:
         return None
     for _ in range(200):
@@ -78,10 +78,14 @@ def richardson(h, F):
     return f3 - C * h3**p, p
 
 
-def fixed_order(h, F, p):
-    """F_inf from the two finest meshes for an assumed order p."""
-    (h2, f2), (h3, f3) = zip(h[-2:], F[-2:])
-    return f3 + (f3 - f2) / ((h2 / h3)**p - 1)
+def first_order_fit(h, F):
+    """F_inf of the least-squares line F = F_inf + C h over all meshes: for a sequence that
+    converges at first order (the core's, the slab shows) but scatters by mesh (non-nested
+    unstructured meshes), where three meshes give no stable order."""
+    n = len(h)
+    mh, mf = sum(h) / n, sum(F) / n
+    C = sum((a - mh) * (b - mf) for a, b in zip(h, F)) / sum((a - mh)**2 for a in h)
+    return mf - C * mh
 
 
 CORE_COLUMNS = ('solver family size cells control_volumes unknowns Fx iterations cpu_s peak_rss_kB load_before '
@@ -168,7 +172,7 @@ def main(argv):
         tag = ' no limiter' if '--no-limiter' in r.get('command', '') else (
             ' ybox 1' if 'ybox' in r.get('command', '') else '')
         groups.setdefault((r['solver'], r['family'] + tag), []).append(r)
-    series, table = {}, []
+    series, table, notes = {}, [], []
     for (solver, fam), rs in sorted(groups.items()):
         rs.sort(key=lambda r: int(r['unknowns']))
         n = [int(r['unknowns']) for r in rs]
@@ -176,17 +180,20 @@ def main(argv):
         F = [float(r['Fx']) for r in rs]
         cpu = [r['cpu_settled_s'] for r in rs]
         h = [x**(-1 / 3) for x in n]
-        exact = w * D2 if fam.startswith('slab') else None
-        ref, label = exact, 'shock-expansion theory'
+        # The reference of the errors: theory, independent of both codes (the slab: exact; the
+        # wing: 2D shock-expansion x linear tip factor). The per-solver extrapolations are printed
+        # beside it: this core's non-nested meshes scatter too much for a stable observed order.
+        ref = w * D2 if fam.startswith('slab') else wing_ref
+        label = 'theory'
         if len(F) >= 3:
             rich = richardson(h[-3:], F[-3:])
-            p1 = fixed_order(h, F, 1.0)
-            ok = rich and 0.5 <= rich[1] <= 3
+            p1 = first_order_fit(h, F)
             print(f"{solver} {fam}: Richardson (3 finest) " +
-                  (f"F_inf = {rich[0]:.6e}, observed order {rich[1]:.2f}" if ok else f"gives no order in [0.5, 3]") +
-                  f"; first-order extrapolation of the 2 finest {p1:.6e}")
-            if ref is None:
-                ref, label = (rich[0], f'Richardson, p = {rich[1]:.2f}') if ok else (p1, 'Richardson, p = 1')
+                  (f"F_inf = {rich[0]:.6e}, observed order {rich[1]:.2f}" if rich else "gives no order in [0.3, 6]") +
+                  f"; first-order least-squares fit over {len(F)} meshes F_inf = {p1:.6e}")
+            notes.append(f"{solver} {fam}: Richardson of the 3 finest " +
+                         (f"{rich[0]:.6e} (order {rich[1]:.2f})" if rich else "none (no order in [0.3, 6])") +
+                         f", first-order least-squares fit {p1:.6e}")
         common = w * D2 if fam.startswith('slab') else wing_ref
         for r, ni, ci, f, c in zip(rs, n, cells, F, cpu):
             err = f / ref - 1 if ref else float('nan')
@@ -204,7 +211,10 @@ def main(argv):
         with open(out_csv, 'w', newline='') as f:
             f.write('# M 2 diamond wing drag study (bench/aero/run_drag_study.sh, drag_study.py); serial;\n'
                     '# cpu = user + sys by /usr/bin/time -v; cpu_settled = cpu x share of steps until Fx stays '
-                    'within 0.1 % of its final value; loads = /proc/loadavg before and after\n')
+                    'within 0.1 % of its final value; loads = /proc/loadavg before and after\n'
+                    f'# reference: theory, half wing {wing_ref:.6e}, slab {w * D2:.6e}\n')
+            for line in notes:
+                f.write(f'# {line}\n')
             wr = csv.writer(f)
             wr.writerow(['solver', 'family', 'size', 'cells', 'unknowns', 'Fx', 'reference', 'reference_is',
                          'error_percent', 'error_vs_theory_percent', 'cpu_s', 'cpu_settled_s', 'us_per_unknown', 'us_per_cell',
@@ -215,26 +225,23 @@ def main(argv):
         import matplotlib
         matplotlib.use('Agg')
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4.5))
         for (solver, fam), (n, cpu, e, label, ec) in series.items():
             if fam.endswith(('no limiter', 'ybox 1')):
                 continue
             name = f'{"rhoCentralFoam" if solver == "openfoam" else "this core"}, {fam}'
-            ax[0][0].loglog(cpu, e, 'o-', label=f'{name} (ref: {label})')
-            ax[0][1].loglog(n, e, 'o-', label=f'{name} (ref: {label})')
-            ax[1][0].loglog(cpu, ec, 'o-', label=name)
-            ax[1][1].loglog(n, ec, 'o-', label=name)
-        for row, what in ((0, 'against its own Richardson reference'),
-                          (1, 'against theory (wing: 2D shock-expansion x linear tip factor; slab: exact)')):
-            ax[row][0].set_xlabel('CPU time (user + sys) to a settled drag [s], serial, loaded machine')
-            ax[row][1].set_xlabel('unknowns (5 per cell / per control volume)')
-            for a in ax[row]:
-                a.set_ylabel('|drag error|')
-                a.set_title(what, fontsize=8)
-                a.axhline(5e-3, color='gray', lw=0.8, ls='--')
-                a.grid(True, which='both', lw=0.3)
-            ax[row][0].legend(fontsize=6.5)
-        fig.suptitle('M 2 diamond wing, inviscid: drag error against cost', fontsize=10)
+            ls = '--' if 'nodal' in fam else '-'
+            ax[0].loglog(cpu, e, 'o' + ls, label=name, ms=4)
+            ax[1].loglog(n, e, 'o' + ls, label=name, ms=4)
+        ax[0].set_xlabel('CPU time (user + sys) to a settled drag [s], serial, loaded machine')
+        ax[1].set_xlabel('unknowns (5 per cell / per control volume)')
+        for a in ax:
+            a.set_ylabel('|drag error| against theory')
+            a.axhline(5e-3, color='gray', lw=0.8, ls=':')
+            a.grid(True, which='both', lw=0.3)
+        ax[0].legend(fontsize=6.5)
+        fig.suptitle('M 2 diamond wing, inviscid: drag error against cost (wing: 2D shock-expansion x linear '
+                     'tip factor; slab: exact)', fontsize=9)
         fig.tight_layout()
         fig.savefig(png, dpi=80)
         print('wrote', png)

@@ -61,4 +61,23 @@ inline double diamondDragPerSpan(double M, double tc, double gamma = 1.4) {
   return 2 * (p2 - p3) * 0.5 * tc;  // two sides; each face rises tc / 2
 }
 
+// 3D / 2D thickness drag of a rectangular half wing (chord 1, span b, root on a symmetry plane)
+// with the diamond section, linear supersonic theory: the section is three wedges (+t/c at
+// x = 0, -2 t/c at 0.5, +t/c at 1); in the Mach cone from the tip of each wedge's start the 2D
+// perturbation is reduced to 1/2 + asin(beta y' / xi) / pi (y' inboard of the tip, xi behind
+// the start). Midpoint rule on an n x n grid.
+inline double diamondWingTipFactor(double M, double span, int n = 400) {
+  const double beta = std::sqrt(M * M - 1);
+  auto F = [](double s) { return s >= 1 ? 1.0 : 0.5 + std::asin(s) / M_PI; };
+  double sum = 0;
+  for (int a = 0; a < n; ++a)
+    for (int c = 0; c < n; ++c) {
+      const double x = (a + 0.5) / n, y = span * (c + 0.5) / n;
+      double u = F(beta * y / x);
+      if (x > 0.5) u -= 2 * F(beta * y / (x - 0.5));
+      sum += x < 0.5 ? u : -u;
+    }
+  return sum / (double(n) * n);
+}
+
 }  // namespace flexflight::aero::test

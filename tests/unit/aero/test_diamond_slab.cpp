@@ -8,6 +8,7 @@
 // dual-face shares (WallPressure::Reconstructed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -61,6 +62,35 @@ TEST(AeroDiamondSlab, ShockExpansionTheory) {
   const double linear = 4 * 0.04 * 0.04 / std::sqrt(3.0) * 0.5 * 1.4 * 4;
   EXPECT_NEAR(D / linear, 1.00073, 1e-4);
   EXPECT_NEAR(0.5 * D, 5.17684e-3, 1e-8);
+  // The half wing (span 0.5) loses 0.09 % of it to the tip in linear theory: 5.1720e-3.
+  const double tip = test::diamondWingTipFactor(2.0, 0.5);
+  EXPECT_NEAR(tip, 0.99907, 1e-4);
+  EXPECT_NEAR(0.5 * D * tip, 5.1720e-3, 1e-6);
+  EXPECT_NEAR(test::diamondWingTipFactor(2.0, 50.0), 1.0, 1e-4);  // a long wing: the 2D drag
+}
+
+TEST(AeroDiamondSlab, ReconstructedWallPressureIntegratesEveryShare) {
+  // A uniform state has zero gradients: both integrations must give the same force, to
+  // round-off, also with p_ref = 0 where every share carries load (a share left out or counted
+  // twice shows).
+  FreeStream inf;
+  inf.rho = 1.4;
+  inf.V = {2.0, 0.0, 0.0};
+  inf.p = 1.0;
+  Solver s(readGmsh(meshPath("diamond_slab.msh")), SolverOptions{}, inf);
+  for (const char* m : {"inlet", "outlet", "symmetry", "farfield", "body"}) s.setBoundary(m, BoundaryKind::FarField);
+  s.initializeFreeStream();
+  s.residual();  // gradients of the current state
+  for (const char* m : {"body", "symmetry", "inlet"}) {
+    const Loads a = s.loads({m}, {0, 0, 0}, 0.0, WallPressure::Nodal);
+    const Loads b = s.loads({m}, {0, 0, 0}, 0.0, WallPressure::Reconstructed);
+    ASSERT_EQ(a.nodes, b.nodes) << m;
+    ASSERT_GT(a.nodes.size(), 10u) << m;
+    double scale = 0;
+    for (const Vec3& f : a.node_force) scale = std::max(scale, std::fabs(f[0]) + std::fabs(f[1]) + std::fabs(f[2]));
+    for (std::size_t k = 0; k < a.nodes.size(); ++k)
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(b.node_force[k][r], a.node_force[k][r], 1e-12 * scale) << m;
+  }
 }
 
 TEST(AeroDiamondSlab, DragAgainstShockExpansionTheory) {
