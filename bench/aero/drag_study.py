@@ -128,7 +128,8 @@ def settled_fraction(d, r, tol=1e-3):
     """Share of the run's steps until Fx stays within tol of its final value (the README's
     criterion): OpenFOAM from the forces file (every 10 steps), the core from its log."""
     if r['solver'] == 'openfoam':
-        path = os.path.join(d, f"of_{r['size']}", 'postProcessing', 'forces', '0', 'force.dat')
+        case = f"of_{r['size']}" if r['family'] == 'wing' else f"of_{r['family']}_{r['size']}"
+        path = os.path.join(d, case, 'postProcessing', 'forces', '0', 'force.dat')
         fx = []
         with open(path) as f:
             for line in f:

@@ -60,12 +60,17 @@ load() { cut -d' ' -f1-3 /proc/loadavg | tr ' ' '/'; }
 
 run_openfoam() { # $1 size
   export WM_PROJECT_DIR=/usr/share/openfoam
-  local s=$1 c="$out/of_$1" m
+  local s=$1 fam=${FAMILY:-wing} c m sym=symmetryPlane
+  c="$out/of_$1"
+  [ "$fam" = wing ] || c="$out/of_${fam}_$1"
   m=$(mesh "$s" msh22)
   rm -rf "$c"; cp -r "$case_dir/openfoam-case" "$c"; chmod -R u+w "$c"
+  # The slab's symmetry patch is two parallel planes: OpenFOAM's generic symmetry, not symmetryPlane.
+  case $fam in slab*) sym=symmetry ;; esac
   (cd "$c" && gmshToFoam "$m" > log.gmshToFoam 2>&1 &&
      foamDictionary constant/polyMesh/boundary -entry entry0/body/type -set wall > /dev/null &&
-     foamDictionary constant/polyMesh/boundary -entry entry0/symmetry/type -set symmetryPlane > /dev/null)
+     foamDictionary constant/polyMesh/boundary -entry entry0/symmetry/type -set $sym > /dev/null &&
+     for f in p U T; do foamDictionary 0/$f -entry boundaryField/symmetry/type -set $sym > /dev/null; done)
   local cells l0 l1 v
   cells=$(awk '/note/{for(i=1;i<=NF;i++) if($i ~ /^nCells:/){sub("nCells:","",$i); print $i}}' "$c/constant/polyMesh/owner")
   l0=$(load)
@@ -77,7 +82,7 @@ run_openfoam() { # $1 size
   # Fx at the end (t = 1.25) and its spread over t in [1.05, 1.25] (settled, README)
   read -r fx spread tend < <(awk '!/^#/{gsub(/[()]/," "); t=$1; x=$2; if (t>=1.05){ if(n==0||x<lo)lo=x; if(n==0||x>hi)hi=x; n++} last=x; tl=t}
                                END{printf "%.6e %.2e %g\n", last, hi-lo, tl}' "$f")
-  echo "openfoam,$s,$cells,$((5 * cells)),$fx,$spread,$steps,$(cpu_of "$c/time.log"),$l0,$l1,$(date -u +%FT%TZ),rhoCentralFoam $v endTime 1.25 maxCo 0.5 t_end $tend" >> "$out/drag_openfoam.csv"
+  echo "openfoam,$fam,$s,$cells,$((5 * cells)),$fx,$spread,$steps,$(cpu_of "$c/time.log"),$l0,$l1,$(date -u +%FT%TZ),rhoCentralFoam $v endTime 1.25 maxCo 0.5 t_end $tend" >> "$out/drag_openfoam.csv"
   tail -1 "$out/drag_openfoam.csv"
 }
 
@@ -101,7 +106,7 @@ run_core() { # $1 size
   tail -1 "$out/drag_core.csv"
 }
 
-[ -f "$out/drag_openfoam.csv" ] || echo "solver,size,cells,unknowns,Fx,Fx_spread_t1.05_1.25,steps,cpu_s,peak_rss_kB,load_before,load_after,date,command" > "$out/drag_openfoam.csv"
+[ -f "$out/drag_openfoam.csv" ] || echo "solver,family,size,cells,unknowns,Fx,Fx_spread_t1.05_1.25,steps,cpu_s,peak_rss_kB,load_before,load_after,date,command" > "$out/drag_openfoam.csv"
 [ -f "$out/drag_core.csv" ] || echo "solver,family,size,cells,control_volumes,unknowns,Fx,Fx_nodal,iterations,cpu_s,peak_rss_kB,load_before,load_after,date,command" > "$out/drag_core.csv"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); gmsh $(gmsh --version 2>&1)"
 case $which in
