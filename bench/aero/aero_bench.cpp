@@ -10,36 +10,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "bench_process.hpp"
 #include "flexflight/aero/solver.hpp"
 
 using namespace flexflight::aero;
-
-namespace {
-long rssKiB() {
-  std::ifstream f("/proc/self/status");
-  std::string key;
-  long v = 0;
-  while (f >> key) {
-    if (key == "VmRSS:") {
-      f >> v;
-      return v;
-    }
-    f.ignore(1 << 12, '\n');
-  }
-  return 0;
-}
-// Process CPU time (all threads): on a shared machine it shows the work apart from waiting.
-double cpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-}  // namespace
+using flexflight::bench::cpuSeconds;
+using flexflight::bench::statusKiB;
 
 int run(int argc, char** argv) {
   if (argc < 2) {
@@ -52,7 +31,7 @@ int run(int argc, char** argv) {
   for (int k = 3; k < argc; ++k) threads.push_back(std::atoi(argv[k]));
   if (threads.empty()) threads = {1, 2};
 
-  const long rss0 = rssKiB();
+  const long rss0 = statusKiB("VmRSS:");
   Mesh mesh = readGmsh(path);
   const int cells = mesh.nCells();
   const FreeStream inf = FreeStream::fromMach(0.8, 0.04, 0.0, 1e5, 288.15);
@@ -71,7 +50,7 @@ int run(int argc, char** argv) {
     W[4] = inf.p * (1 + 0.15 * b);
   });
   s.startUnsteady();
-  const long rss1 = rssKiB();
+  const long rss1 = statusKiB("VmRSS:");
   const int nodes = s.dual().n_nodes;
   std::printf("mesh %s: %d cells, %d nodes, %d edges, %d colours, %d LU-SGS levels\n", path.c_str(), cells, nodes,
               s.dual().n_edges, s.dual().nColours(), s.dual().nLevels());
@@ -118,10 +97,11 @@ int run(int argc, char** argv) {
         inner = r.inner;
       }
       if (nt == threads.front()) t1 = per_it * nt;
-      std::printf("%-16s threads %d: %d inner its, %.4f s/it, %.3f us/cell, %.3f us/node, efficiency %.0f %%, "
-                  "CPU %.3f us/cell\n",
-                  v.name, nt, inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes,
-                  100.0 * t1 / (per_it * nt), 1e6 * cpu_it / cells);
+      std::printf(
+          "%-16s threads %d: %d inner its, %.4f s/it, %.3f us/cell, %.3f us/node, efficiency %.0f %%, "
+          "CPU %.3f us/cell\n",
+          v.name, nt, inner, per_it, 1e6 * per_it / cells, 1e6 * per_it / nodes, 100.0 * t1 / (per_it * nt),
+          1e6 * cpu_it / cells);
     }
   }
   // Moving grid (1 thread): metrics/GCL of a deforming and of a rigidly moving grid, then a
@@ -176,11 +156,12 @@ int run(int argc, char** argv) {
       s.step(1e-4, 10, 100);
     });
     const double inner = stp.second / 10;
-    std::printf("moving grid, 1 thread: metrics+GCL (setNextPositions) %.4f s, %.3f us/cell (CPU); rigid "
-                "(setNextRigidTransform) %.4f s, %.3f us/cell (CPU); inner iteration %.3f us/cell (CPU); "
-                "metrics+GCL = %.1f %% of a 10-inner-iteration step (rigid %.1f %%)\n",
-                def.first, 1e6 * def.second / cells, rig.first, 1e6 * rig.second / cells, 1e6 * inner / cells,
-                100 * def.second / (def.second + stp.second), 100 * rig.second / (rig.second + stp.second));
+    std::printf(
+        "moving grid, 1 thread: metrics+GCL (setNextPositions) %.4f s, %.3f us/cell (CPU); rigid "
+        "(setNextRigidTransform) %.4f s, %.3f us/cell (CPU); inner iteration %.3f us/cell (CPU); "
+        "metrics+GCL = %.1f %% of a 10-inner-iteration step (rigid %.1f %%)\n",
+        def.first, 1e6 * def.second / cells, rig.first, 1e6 * rig.second / cells, 1e6 * inner / cells,
+        100 * def.second / (def.second + stp.second), 100 * rig.second / (rig.second + stp.second));
   }
   return 0;
 }

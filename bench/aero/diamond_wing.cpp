@@ -18,43 +18,24 @@
 // --linear implicit: the block-implicit solver (ILU(0)/FGMRES) with its adaptive CFL from the
 // same initial CFL; the CPU time (user + sys of the process, all threads) is reported beside the
 // wall time, which a shared machine makes meaningless.
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_process.hpp"
 #include "flexflight/aero/solver.hpp"
 
 using namespace flexflight::aero;
+using flexflight::bench::cpuSeconds;
+using flexflight::bench::loadAverage;
+using flexflight::bench::statusKiB;
 
 namespace {
-long statusKiB(const char* field) {
-  std::ifstream f("/proc/self/status");
-  std::string key;
-  long v = 0;
-  while (f >> key) {
-    if (key == field) {
-      f >> v;
-      return v;
-    }
-    f.ignore(1 << 12, '\n');
-  }
-  return 0;
-}
-
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 struct Sample {
   int iteration;
   double wall, cpu, residual, cfl, Fx, Fy, Fz;
@@ -67,13 +48,6 @@ struct RunResult {
   int iterations = 0;
   double residual_drop = 0;
 };
-
-std::string loadAverage() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
 
 const char* arg(int& k, int argc, char** argv) {
   if (k + 1 >= argc) {
@@ -152,9 +126,8 @@ int run(int argc, char** argv) {
       opt.sweep_parallel = v == "blocks" ? SweepParallel::Blocks : SweepParallel::Levels;
     } else if (a == "--threads") {
       threads.clear();
-      std::stringstream ss(arg(k, argc, argv));
-      std::string t;
-      while (std::getline(ss, t, ',')) threads.push_back(std::atoi(t.c_str()));
+      for (const std::string& t : flexflight::bench::splitCommas(arg(k, argc, argv)))
+        threads.push_back(std::atoi(t.c_str()));
     } else {
       std::fprintf(stderr, "diamond_wing: unknown option '%s'\n", a.c_str());
       return 2;

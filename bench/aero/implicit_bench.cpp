@@ -9,60 +9,24 @@
 // iterations and memory of each.
 // usage: implicit_bench <agard445.msh> [--threads 1,2] [--steps N] [--max-inner N] [--solvers lusgs,implicit]
 //                       [--eigen 1]
-#include <sys/resource.h>
-
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "flexflight/aero/jacobian.hpp"
+#include "bench_process.hpp"
 #include "flexflight/aero/solver.hpp"
 
 using namespace flexflight::aero;
+using flexflight::bench::cpuSeconds;
+using flexflight::bench::loadAverage;
+using flexflight::bench::statusKiB;
 
 namespace {
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-long statusKiB(const char* field) {
-  std::ifstream f("/proc/self/status");
-  std::string key;
-  long v = 0;
-  while (f >> key) {
-    if (key == field) {
-      f >> v;
-      return v;
-    }
-    f.ignore(1 << 12, '\n');
-  }
-  return 0;
-}
-
-std::string loadAverage() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string t;
-  while (std::getline(ss, t, ',')) out.push_back(t);
-  return out;
-}
-
 SolverOptions options(bool implicit, int threads) {
   SolverOptions opt;  // Roe, second order, Venkatakrishnan
   opt.threads = threads;
@@ -80,31 +44,10 @@ SolverOptions options(bool implicit, int threads) {
 void eigenComparison(const Solver& s, const Mesh& mesh, double dt) {
   const DualMesh& d = s.dual();
   const int n = d.n_nodes;
-  std::vector<double> W(kNVar * n);
-  for (int i = 0; i < n; ++i) s.primitive(i, &W[kNVar * i]);
-  std::vector<std::unique_ptr<BoundaryCondition>> bcs;
-  std::vector<const BoundaryCondition*> bc;
-  for (const std::string& m : mesh.marker_names) {
-    bcs.push_back(makeBoundaryCondition(m == "farfield"   ? BoundaryKind::FarField
-                                        : m == "symmetry" ? BoundaryKind::Symmetry
-                                                          : BoundaryKind::SlipWall));
-    bc.push_back(bcs.back().get());
-  }
-  FluxParams fp;
-  fp.gas = s.gas();
   const FreeStream& f = s.freeStream();
-  const double W_inf[5] = {f.rho, f.V[0], f.V[1], f.V[2], f.p};
-  std::vector<double> lam(n, 0.0), lam_e(d.n_edges, 0.0);
-  ImplicitSystem sys{d, s.gas(), s.state().data(), lam_e.data(), lam.data(), 1.0, 1.5 / dt, 1};
-  sys.W = W.data();
-  sys.flux = &fp;
-  sys.bc = bc.data();
-  sys.W_inf = W_inf;
   const BlockPattern p = BlockPattern::fromGraph(n, d.adj_ptr, d.adj_node);
-  std::vector<int> pij, pji;
-  edgeBlockPositions(d, p, pij, pji);
   BlockMatrix A(&p);
-  assembleJacobian(sys, pij, pji, A);
+  s.assembleJacobian(1.5 / dt, A);
   // Right-hand side: a smooth field in free-stream units.
   const int N = kNVar * n;
   std::vector<double> b(N), x(N);
@@ -114,16 +57,8 @@ void eigenComparison(const Solver& s, const Mesh& mesh, double dt) {
     const double c0 = cpuSeconds();
     BlockIlu0 ilu;
     ilu.factor(A, d.level_ptr, 1);
-    struct Op : LinearOperator {
-      const BlockMatrix& A;
-      explicit Op(const BlockMatrix& a) : A(a) {}
-      void apply(const double* x, double* y) const override { A.multiply(x, y, 1); }
-    } op(A);
-    struct Pc : LinearOperator {
-      const BlockIlu0& M;
-      explicit Pc(const BlockIlu0& m) : M(m) {}
-      void apply(const double* x, double* y) const override { M.apply(x, y, 1); }
-    } pc(ilu);
+    const BlockOperator op(A, 1);
+    const BlockOperator pc(ilu, 1);
     const double c1 = cpuSeconds();
     Fgmres g;
     KrylovOptions ko;
@@ -191,9 +126,9 @@ int run(int argc, char** argv) {
     const std::string v = argv[++k];
     if (a == "--threads") {
       threads.clear();
-      for (const auto& t : split(v)) threads.push_back(std::atoi(t.c_str()));
+      for (const auto& t : flexflight::bench::splitCommas(v)) threads.push_back(std::atoi(t.c_str()));
     } else if (a == "--solvers") {
-      solvers = split(v);
+      solvers = flexflight::bench::splitCommas(v);
     } else if (a == "--steps") {
       steps = std::atoi(v.c_str());
     } else if (a == "--max-inner") {

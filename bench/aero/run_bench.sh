@@ -8,7 +8,8 @@ shift || true
 [ $# -gt 0 ] || set -- 0.046 0.029
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$build/bench/aero/meshes"
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+. "$here/bench_common.sh"
+bench_machine
 for h in "$@"; do
   m="$build/bench/aero/meshes/box_$h.msh"
   [ -f "$m" ] || gmsh -3 "$here/box.geo" -setnumber h "$h" -bin -format msh41 -o "$m" > "$m.log"

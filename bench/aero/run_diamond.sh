@@ -24,12 +24,10 @@ case $size in
   200k) hb=0.015 hf=0.065 ;; # README: 201,121 tetrahedra
   *) echo "run_diamond.sh: size '$size' unknown, use 50k or 200k" >&2; exit 2 ;;
 esac
-exe="$build/bench/aero/aero_diamond_wing"
-[ -x "$exe" ] || { echo "run_diamond.sh: $exe missing: cmake --build $build --target aero_diamond_wing" >&2; exit 1; }
-mkdir -p "$build/bench/aero/meshes"
-m="$build/bench/aero/meshes/wing_${size}.msh"
-[ -f "$m" ] || gmsh -3 "$geo" -setnumber hb $hb -setnumber hf $hf -format msh41 -bin -o "$m" > "$m.log"
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+. "$here/bench_common.sh"
+bench_exe run_diamond.sh "$build" aero_diamond_wing
+bench_mesh "$build" "$geo" "wing_${size}" $hb $hf
+bench_machine
 echo "gmsh $(gmsh --version 2>&1), hb $hb hf $hf"
 for r in $(seq 1 "${REPS:-1}"); do
   echo "load before run $r: $(uptime)"

@@ -13,12 +13,10 @@ case $size in
   medium) hb=0.01 hf=0.3 ;;
   *) echo "run_implicit.sh: size '$size' unknown, use coarse or medium" >&2; exit 2 ;;
 esac
-exe="$build/bench/aero/aero_implicit_bench"
-[ -x "$exe" ] || { echo "run_implicit.sh: $exe missing: cmake --build $build --target aero_implicit_bench" >&2; exit 1; }
-mkdir -p "$build/bench/aero/meshes"
-m="$build/bench/aero/meshes/agard445_${size}.msh"
-[ -f "$m" ] || gmsh -3 "$here/../../tests/unit/aero/geo/agard445.geo" -setnumber hb $hb -setnumber hf $hf -format msh41 -bin -o "$m" > "$m.log"
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+. "$here/bench_common.sh"
+bench_exe run_implicit.sh "$build" aero_implicit_bench
+bench_mesh "$build" "$here/../../tests/unit/aero/geo/agard445.geo" "agard445_${size}" $hb $hf
+bench_machine
 echo "load before: $(uptime)"
 OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} OMP_PROC_BIND=false "$exe" "$m" "$@"
 echo "load after: $(uptime)"

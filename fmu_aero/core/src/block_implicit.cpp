@@ -5,30 +5,6 @@
 #include "flexflight/aero/linear_solver.hpp"
 
 namespace flexflight::aero {
-namespace {
-
-class MatrixOperator final : public LinearOperator {
- public:
-  MatrixOperator(const BlockMatrix& A, int threads) : A_(A), threads_(threads) {}
-  void apply(const double* x, double* y) const override { A_.multiply(x, y, threads_); }
-
- private:
-  const BlockMatrix& A_;
-  int threads_;
-};
-
-class IluOperator final : public LinearOperator {
- public:
-  IluOperator(const BlockIlu0& M, int threads) : M_(M), threads_(threads) {}
-  void apply(const double* x, double* y) const override { M_.apply(x, y, threads_); }
-
- private:
-  const BlockIlu0& M_;
-  int threads_;
-};
-
-}  // namespace
-
 void BlockImplicit::setUp(const DualMesh& d) {
   pattern_ = BlockPattern::fromGraph(d.n_nodes, d.adj_ptr, d.adj_node);
   edgeBlockPositions(d, pattern_, pos_ij_, pos_ji_);
@@ -53,7 +29,7 @@ LinearSolveResult BlockImplicit::solve(const ImplicitSystem& sys, const double* 
   KrylovOptions ko = krylov_;
   ko.threads = sys.threads;
   const KrylovResult r =
-      fgmres_.solve(MatrixOperator(A_, sys.threads), IluOperator(ilu_, sys.threads), n, b_.data(), dU, ko);
+      fgmres_.solve(BlockOperator(A_, sys.threads), BlockOperator(ilu_, sys.threads), n, b_.data(), dU, ko);
   out.iterations = r.iterations;
   out.residual_ratio = r.residual_ratio;
   out.converged = r.converged;

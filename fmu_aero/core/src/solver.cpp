@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "flexflight/aero/jacobian.hpp"
 #include "flexflight/errors.hpp"
 
 namespace flexflight::aero {
@@ -125,6 +126,19 @@ ImplicitSystem Solver::implicitSystem(double cfl, double c_volume) const {
   sys.bc = bc_view_.data();
   sys.W_inf = W_inf_;
   return sys;
+}
+
+void Solver::assembleJacobian(double c_volume, BlockMatrix& A) const {
+  const DualMesh& d = geom_.dual();
+  std::vector<double> W(U_.size());
+  for (int i = 0; i < d.n_nodes; ++i) primitive(i, &W[kNVar * i]);
+  const std::vector<double> lam_node(d.n_nodes, 0.0);  // no pseudo-time term on the diagonal
+  ImplicitSystem sys = implicitSystem(1.0, c_volume);
+  sys.W = W.data();
+  sys.lam_node = lam_node.data();
+  std::vector<int> pos_ij, pos_ji;
+  edgeBlockPositions(d, A.pattern(), pos_ij, pos_ji);
+  flexflight::aero::assembleJacobian(sys, pos_ij, pos_ji, A);
 }
 
 void Solver::setBoundary(const std::string& marker, BoundaryKind kind) {

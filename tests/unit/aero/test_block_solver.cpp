@@ -185,18 +185,6 @@ TEST(AeroFgmres, SolvesAMeshMatrixToItsToleranceAndIsThreadIndependent) {
   const int n = kNVar * p.n;
   std::vector<double> b(n);
   for (int k = 0; k < n; ++k) b[k] = std::sin(0.7 * k) + 0.2;
-  struct Op : LinearOperator {
-    const BlockMatrix& A;
-    int th;
-    Op(const BlockMatrix& a, int t) : A(a), th(t) {}
-    void apply(const double* x, double* y) const override { A.multiply(x, y, th); }
-  };
-  struct Ilu : LinearOperator {
-    const BlockIlu0& M;
-    int th;
-    Ilu(const BlockIlu0& m, int t) : M(m), th(t) {}
-    void apply(const double* x, double* y) const override { M.apply(x, y, th); }
-  };
   struct Identity : LinearOperator {
     int n;
     explicit Identity(int m) : n(m) {}
@@ -211,10 +199,10 @@ TEST(AeroFgmres, SolvesAMeshMatrixToItsToleranceAndIsThreadIndependent) {
   ko.restart = 10;  // several restarts
   std::vector<double> x1(n), x2(n), x3(n);
   Fgmres g;
-  const KrylovResult r1 = g.solve(Op(A, 1), Ilu(ilu, 1), n, b.data(), x1.data(), ko);
+  const KrylovResult r1 = g.solve(BlockOperator(A, 1), BlockOperator(ilu, 1), n, b.data(), x1.data(), ko);
   ko.threads = 2;
-  const KrylovResult r2 = g.solve(Op(A, 2), Ilu(ilu, 2), n, b.data(), x2.data(), ko);
-  const KrylovResult r3 = g.solve(Op(A, 2), Identity(n), n, b.data(), x3.data(), ko);
+  const KrylovResult r2 = g.solve(BlockOperator(A, 2), BlockOperator(ilu, 2), n, b.data(), x2.data(), ko);
+  const KrylovResult r3 = g.solve(BlockOperator(A, 2), Identity(n), n, b.data(), x3.data(), ko);
   std::printf("FGMRES: ILU(0) %d iterations, none %d iterations\n", r1.iterations, r3.iterations);
   EXPECT_TRUE(r1.converged);
   EXPECT_TRUE(r3.converged);
@@ -230,7 +218,7 @@ TEST(AeroFgmres, SolvesAMeshMatrixToItsToleranceAndIsThreadIndependent) {
   EXPECT_LT(e, 1e-7 * xe.cwiseAbs().maxCoeff());
   // Short of its iterations it says so.
   ko.max_iterations = 2;
-  const KrylovResult r4 = g.solve(Op(A, 1), Identity(n), n, b.data(), x3.data(), ko);
+  const KrylovResult r4 = g.solve(BlockOperator(A, 1), Identity(n), n, b.data(), x3.data(), ko);
   EXPECT_FALSE(r4.converged);
   EXPECT_EQ(r4.iterations, 2);
   EXPECT_GT(r4.residual_ratio, 1e-8);
@@ -248,31 +236,9 @@ TEST(AeroJacobian, AssembledMatrixEqualsDifferencesOfTheFirstOrderResidual) {
   s.setBoundary("symmetry", BoundaryKind::Symmetry);
   const DualMesh& d = s.dual();
   const int n = d.n_nodes;
-  std::vector<double> W(kNVar * n);
-  for (int i = 0; i < n; ++i) s.primitive(i, &W[kNVar * i]);
-  std::vector<std::unique_ptr<BoundaryCondition>> bcs;
-  std::vector<const BoundaryCondition*> bc;
-  for (const std::string& m : s.mesh().marker_names) {
-    const BoundaryKind k = m == "wall"       ? BoundaryKind::SlipWall
-                           : m == "symmetry" ? BoundaryKind::Symmetry
-                                             : BoundaryKind::FarField;
-    bcs.push_back(makeBoundaryCondition(k));
-    bc.push_back(bcs.back().get());
-  }
-  FluxParams fp;
-  fp.gas = s.gas();
-  const double W_inf[5] = {inf.rho, inf.V[0], inf.V[1], inf.V[2], inf.p};
-  std::vector<double> lam(n, 0.0), lam_e(d.n_edges, 0.0);
-  ImplicitSystem sys{d, s.gas(), s.state().data(), lam_e.data(), lam.data(), 1.0, 0.0, 1};
-  sys.W = W.data();
-  sys.flux = &fp;
-  sys.bc = bc.data();
-  sys.W_inf = W_inf;
   const BlockPattern p = BlockPattern::fromGraph(n, d.adj_ptr, d.adj_node);
-  std::vector<int> pij, pji;
-  edgeBlockPositions(d, p, pij, pji);
   BlockMatrix A(&p);
-  assembleJacobian(sys, pij, pji, A);
+  s.assembleJacobian(0.0, A);
   // Direction: a smooth perturbation of every variable.
   std::vector<double> dU(kNVar * n), AdU(kNVar * n);
   const double c = s.gas().soundSpeed(inf.rho, inf.p);

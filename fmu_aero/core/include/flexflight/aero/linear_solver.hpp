@@ -66,6 +66,24 @@ class LuSgs final : public LinearSolver {
   int blocks_;
 };
 
+/// The block matrix (y = A x) or its ILU(0) factors (y = M^-1 x) as an FGMRES operator.
+class BlockOperator final : public LinearOperator {
+ public:
+  BlockOperator(const BlockMatrix& A, int threads) : A_(&A), threads_(threads) {}
+  BlockOperator(const BlockIlu0& M, int threads) : M_(&M), threads_(threads) {}
+  void apply(const double* x, double* y) const override {
+    if (A_)
+      A_->multiply(x, y, threads_);
+    else
+      M_->apply(x, y, threads_);
+  }
+
+ private:
+  const BlockMatrix* A_ = nullptr;
+  const BlockIlu0* M_ = nullptr;
+  int threads_;
+};
+
 /// Block-implicit solver: the first-order Jacobian (Roe with |A| frozen, kNVar x kNVar blocks
 /// per node and edge, the grid-velocity term and each boundary's block included) plus the
 /// diagonal V/dtau + c_V V, assembled in single precision on the node graph, factored by block

@@ -204,6 +204,10 @@ class Solver {
 
   /// Where the solver's messages go (CFL cuts of the adaptive ramp); default: stderr.
   void setLog(std::function<void(const std::string&)> log) { log_ = std::move(log); }
+  /// The block-implicit solver's matrix at the current state with c_volume V_i on the diagonal
+  /// and no pseudo-time term (for c_volume = 0 the first-order Jacobian dR/dU), into A built on
+  /// BlockPattern::fromGraph of dual()'s node graph: for checks and benchmarks of the matrix.
+  void assembleJacobian(double c_volume, BlockMatrix& A) const;
   /// Bytes the linear solver holds (block matrix, ILU factors, Krylov vectors).
   std::size_t linearSolverBytes() const { return linear_->bytes(); }
 
