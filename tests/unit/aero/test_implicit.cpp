@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "acoustic_pulse.hpp"
 #include "flexflight/aero/deformation.hpp"
 #include "flexflight/aero/solver.hpp"
 
@@ -93,6 +94,19 @@ int solveCounting(Solver& s, int max_iter, double orders, Solver::SteadyResult* 
   if (out) *out = r;
   return it8;
 }
+
+// Converges the LU-SGS solver l to 10 decades and expects the converged state of s (1e-8 in
+// free-stream units); returns l's iteration at 8 decades.
+int expectLuSgsReachesTheSameState(const char* name, const Solver& s, Solver& l, int max_iter) {
+  Solver::SteadyResult rl;
+  const int lu8 = solveCounting(l, max_iter, 10, &rl);
+  std::printf("LU-SGS %s: 8 decades in %d iterations, 10 in %d\n", name, lu8, rl.iterations);
+  EXPECT_TRUE(rl.converged);
+  const double d = stateDifference(s, l);
+  std::printf("%s: implicit - LU-SGS converged states: %.3e\n", name, d);
+  EXPECT_LT(d, 1e-8);
+  return lu8;
+}
 }  // namespace
 
 TEST(AeroImplicit, SubsonicBumpConvergesEightDecadesToTheLuSgsSolution) {
@@ -109,13 +123,7 @@ TEST(AeroImplicit, SubsonicBumpConvergesEightDecadesToTheLuSgsSolution) {
   lu.cfl_max = 1e3;
   lu.cfl_growth = 1.2;
   Solver l = bump(lu);
-  Solver::SteadyResult rl;
-  const int lu8 = solveCounting(l, 3000, 10, &rl);
-  std::printf("LU-SGS bump M 0.5: 8 decades in %d iterations, 10 in %d\n", lu8, rl.iterations);
-  ASSERT_TRUE(rl.converged);
-  const double d = stateDifference(s, l);
-  std::printf("bump: implicit - LU-SGS converged states: %.3e\n", d);
-  EXPECT_LT(d, 1e-8);
+  const int lu8 = expectLuSgsReachesTheSameState("bump M 0.5", s, l, 3000);
   EXPECT_GT(lu8, 4 * it8);
 }
 
@@ -169,13 +177,7 @@ TEST(AeroImplicitLong, TransonicAgardWingEqualsTheLuSgsSolution) {
   solveCounting(s, 300, 10, &r);
   ASSERT_TRUE(r.converged);
   Solver l = agard(SolverOptions{}, 0.96, 1.0);  // LU-SGS, the default
-  Solver::SteadyResult rl;
-  const int lu8 = solveCounting(l, 20000, 10, &rl);
-  std::printf("LU-SGS AGARD 445.6 M 0.96: 8 decades in %d iterations, 10 in %d\n", lu8, rl.iterations);
-  ASSERT_TRUE(rl.converged);
-  const double d = stateDifference(s, l);
-  std::printf("AGARD: implicit - LU-SGS converged states: %.3e\n", d);
-  EXPECT_LT(d, 1e-8);
+  expectLuSgsReachesTheSameState("AGARD 445.6 M 0.96", s, l, 20000);
 }
 #endif
 
@@ -356,47 +358,19 @@ TEST(AeroImplicit, DualTimeOnAGridDeformingWithATorsionModeConvergesThreeDecades
   EXPECT_GT(volume, 0.3 * wall);
 }
 
-namespace {
-// Acoustic pulse in a closed tube (as test_unsteady.cpp) with the block-implicit solver.
-std::vector<double> pulse(double dt, double T) {
-  SolverOptions opt = implicitOptions();
-  opt.limiter = false;
-  opt.cfl_inner = 1e3;
-  FreeStream inf;
-  inf.rho = 1;
-  inf.p = 1;
-  Solver s(readGmsh(meshPath("tube_50.msh")), opt, inf);
-  for (const char* b : {"left", "right", "sides"}) s.setBoundary(b, BoundaryKind::SlipWall);
-  s.initialize([](const Vec3& x, double* W) {
-    W[0] = 1 + 0.01 * std::exp(-std::pow((x[0] - 0.5) / 0.15, 2));
-    W[1] = W[2] = W[3] = 0;
-    W[4] = std::pow(W[0], 1.4);
-  });
-  s.startUnsteady();
-  const int n = static_cast<int>(std::lround(T / dt));
-  for (int k = 0; k < n; ++k) {
-    const auto r = s.step(dt, 50, 9);
-    EXPECT_LT(r.residual, 1e-8 * r.residual0 + 1e-13);
-  }
-  std::vector<double> rho(s.dual().n_nodes);
-  for (int i = 0; i < s.dual().n_nodes; ++i) rho[i] = s.state()[5 * i];
-  return rho;
-}
-
-double rmsDifference(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(s / a.size());
-}
-}  // namespace
-
 TEST(AeroImplicit, Bdf2StaysSecondOrder) {
-  const double T = 0.3;
-  const auto ref = pulse(T / 320, T);
-  const double e1 = rmsDifference(pulse(T / 20, T), ref), e2 = rmsDifference(pulse(T / 40, T), ref),
-               e3 = rmsDifference(pulse(T / 80, T), ref);
-  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
-  std::printf("BDF2 pulse, block-implicit: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, r1, r2);
-  EXPECT_NEAR(r1, 2.0, 0.25);
-  EXPECT_NEAR(r2, 2.0, 0.25);
+  flexflight::aero::test::expectBdf2SecondOrder(
+      "block-implicit",
+      [] {
+        SolverOptions opt = implicitOptions();
+        opt.limiter = false;
+        opt.cfl_inner = 1e3;
+        FreeStream inf;
+        inf.rho = 1;
+        inf.p = 1;
+        Solver s(readGmsh(meshPath("tube_50.msh")), opt, inf);
+        for (const char* b : {"left", "right", "sides"}) s.setBoundary(b, BoundaryKind::SlipWall);
+        return s;
+      },
+      50);
 }

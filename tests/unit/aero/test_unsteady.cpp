@@ -4,12 +4,15 @@
 
 #include <cmath>
 
+#include "acoustic_pulse.hpp"
 #include "flexflight/aero/solver.hpp"
 
 using namespace flexflight::aero;
 
 namespace {
-std::string meshPath(const std::string& name) { return std::string(AERO_MESH_DIR) + "/" + name; }
+std::string meshPath(const std::string& name) {
+  return std::string(AERO_MESH_DIR) + "/" + name;
+}
 constexpr double g = 1.4;
 
 // Exact solution of the Riemann problem (Toro, ch. 4): density at x/t = xi.
@@ -140,42 +143,9 @@ TEST(AeroSod, AusmPlusUpStartsFromRest) {
   EXPECT_NEAR(e_ausm, e_roe, 0.2 * e_roe);
 }
 
-namespace {
-// Acoustic pulse in a closed tube; returns the density field at t = T.
-std::vector<double> pulse(double dt, double T) {
-  Solver s = tube("tube_50.msh", 2, false);
-  s.initialize([](const Vec3& x, double* W) {
-    W[0] = 1 + 0.01 * std::exp(-std::pow((x[0] - 0.5) / 0.15, 2));
-    W[1] = W[2] = W[3] = 0;
-    W[4] = std::pow(W[0], g);
-  });
-  s.startUnsteady();
-  const int n = static_cast<int>(std::lround(T / dt));
-  for (int k = 0; k < n; ++k) {
-    const auto r = s.step(dt, 200, 9);
-    EXPECT_LT(r.residual, 1e-8 * r.residual0 + 1e-13);
-  }
-  std::vector<double> rho(s.dual().n_nodes);
-  for (int i = 0; i < s.dual().n_nodes; ++i) rho[i] = s.state()[5 * i];
-  return rho;
-}
-
-double diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(s / a.size());
-}
-}  // namespace
-
 TEST(AeroTimeAccuracy, Bdf2IsSecondOrderInThePhysicalStep) {
-  // Same mesh for all steps, so the spatial error cancels against the fine-step reference.
-  const double T = 0.3;
-  const auto ref = pulse(T / 320, T);
-  const double e1 = diff(pulse(T / 20, T), ref), e2 = diff(pulse(T / 40, T), ref), e3 = diff(pulse(T / 80, T), ref);
-  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
-  std::printf("BDF2 pulse: errors %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3, r1, r2);
-  EXPECT_NEAR(r1, 2.0, 0.25);
-  EXPECT_NEAR(r2, 2.0, 0.25);
+  flexflight::aero::test::expectBdf2SecondOrder(
+      "LU-SGS", [] { return tube("tube_50.msh", 2, false); }, 200);
 }
 
 class AeroThreads : public ::testing::TestWithParam<std::pair<EdgeLoop, SweepParallel>> {};
