@@ -1,4 +1,4 @@
-// Helpers of the aero FMU tests: an instance through the FMI 2.0 C API, rigid "modes" of the
+// Helpers of the aero FMU tests: an instance through the FMI 2.0 C API (its outputs), rigid "modes" of the
 // packaged wing.
 #pragma once
 
@@ -12,7 +12,7 @@
 #include "aero_variables.hpp"
 #include "flexflight/modal/modal_model.hpp"
 #include "fmi2/fmi2Functions.h"
-#include "fmi_test_log.hpp"
+#include "fmi_test_instance.hpp"
 
 namespace fftest {
 
@@ -21,47 +21,9 @@ using flexflight::test::Log;
 using flexflight::test::logger;
 inline const std::string kRes = FLEXFLIGHT_AERO_RESOURCES;
 
-class Fmu {
+class Fmu : public flexflight::test::Instance {
  public:
-  Fmu() : cb_{logger, nullptr, nullptr, nullptr, &log} {
-    const std::string uri = "file://" + kRes;
-    c = fmi2Instantiate("aero", fmi2CoSimulation, vr::kGuid, uri.c_str(), &cb_, fmi2False, fmi2True);
-  }
-  ~Fmu() {
-    if (c) fmi2FreeInstance(c);
-  }
-  Fmu(const Fmu&) = delete;
-  Fmu& operator=(const Fmu&) = delete;
-  fmi2Status enter() {
-    EXPECT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    return fmi2EnterInitializationMode(c);
-  }
-  fmi2Status exit() { return fmi2ExitInitializationMode(c); }
-  void init() {
-    ASSERT_EQ(enter(), fmi2OK);
-    ASSERT_EQ(exit(), fmi2OK) << log.all();
-  }
-  double real(fmi2ValueReference r) {
-    double v = NAN;
-    EXPECT_EQ(fmi2GetReal(c, &r, 1, &v), fmi2OK);
-    return v;
-  }
-  int integer(fmi2ValueReference r) {
-    fmi2Integer v = -1;
-    EXPECT_EQ(fmi2GetInteger(c, &r, 1, &v), fmi2OK);
-    return v;
-  }
-  fmi2Status setReal(fmi2ValueReference r, double v) { return fmi2SetReal(c, &r, 1, &v); }
-  fmi2Status setInt(fmi2ValueReference r, int v) { return fmi2SetInteger(c, &r, 1, &v); }
-  fmi2Status setBool(fmi2ValueReference r, bool v) {
-    const fmi2Boolean b = v ? fmi2True : fmi2False;
-    return fmi2SetBoolean(c, &r, 1, &b);
-  }
-  fmi2Status setString(fmi2ValueReference r, const std::string& v) {
-    const char* s = v.c_str();
-    return fmi2SetString(c, &r, 1, &s);
-  }
-  fmi2Status step(double t, double h) { return fmi2DoStep(c, t, h, fmi2True); }
+  Fmu() : Instance("aero", vr::kGuid, kRes) {}
   // Every Real output (F, M, coefficients, Q, Mach, q_dyn, residual_drop, min_cell_quality).
   std::vector<double> outputs() {
     std::vector<fmi2ValueReference> r;
@@ -71,11 +33,6 @@ class Fmu {
     EXPECT_EQ(fmi2GetReal(c, r.data(), r.size(), x.data()), fmi2OK);
     return x;
   }
-  Log log;
-  fmi2Component c = nullptr;
-
- private:
-  fmi2CallbackFunctions cb_;
 };
 
 // Rigid "modes" of the packaged wing on its beam line (geometry frame, x chordwise, z up):

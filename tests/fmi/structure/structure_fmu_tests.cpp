@@ -5,10 +5,10 @@
 
 #include <cmath>
 #include <complex>
-#include <iostream>
 #include <cstdarg>
 #include <cstdio>
 #include <functional>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -17,7 +17,7 @@
 #include "flexflight/structure/mode_import.hpp"
 #include "flexflight/structure/rigid_flexible.hpp"
 #include "fmi2/fmi2Functions.h"
-#include "fmi_test_log.hpp"
+#include "fmi_test_instance.hpp"
 #include "structure_variables.hpp"
 
 namespace vr = flexflight::fmu::structure::vr;
@@ -28,43 +28,10 @@ namespace {
 using flexflight::test::Log;
 using flexflight::test::logger;
 
-class Fmu {
+class Fmu : public flexflight::test::Instance {
  public:
   explicit Fmu(const std::string& resources = FLEXFLIGHT_STRUCTURE_RESOURCES)
-      : cb_{logger, nullptr, nullptr, nullptr, &log} {
-    const std::string uri = "file://" + resources;
-    c = fmi2Instantiate("structure", fmi2CoSimulation, vr::kGuid, uri.c_str(), &cb_, fmi2False, fmi2True);
-  }
-  ~Fmu() {
-    if (c) fmi2FreeInstance(c);
-  }
-  Fmu(const Fmu&) = delete;
-  Fmu& operator=(const Fmu&) = delete;
-  fmi2Status enter() {
-    EXPECT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    return fmi2EnterInitializationMode(c);
-  }
-  fmi2Status exit() { return fmi2ExitInitializationMode(c); }
-  void init() {
-    ASSERT_EQ(enter(), fmi2OK);
-    ASSERT_EQ(exit(), fmi2OK) << log.all();
-  }
-  double real(fmi2ValueReference r) {
-    double v = NAN;
-    EXPECT_EQ(fmi2GetReal(c, &r, 1, &v), fmi2OK);
-    return v;
-  }
-  fmi2Status setReal(fmi2ValueReference r, double v) { return fmi2SetReal(c, &r, 1, &v); }
-  fmi2Status setInt(fmi2ValueReference r, int v) { return fmi2SetInteger(c, &r, 1, &v); }
-  fmi2Status setBool(fmi2ValueReference r, bool v) {
-    const fmi2Boolean b = v ? fmi2True : fmi2False;
-    return fmi2SetBoolean(c, &r, 1, &b);
-  }
-  fmi2Status setString(fmi2ValueReference r, const std::string& v) {
-    const char* s = v.c_str();
-    return fmi2SetString(c, &r, 1, &s);
-  }
-  fmi2Status step(double t, double h) { return fmi2DoStep(c, t, h, fmi2True); }
+      : Instance("structure", vr::kGuid, resources) {}
   std::vector<double> outputs() {
     std::vector<fmi2ValueReference> r;
     for (unsigned v = vr::eta_1; v <= vr::monitor_4_dz; ++v) r.push_back(v);
@@ -72,13 +39,6 @@ class Fmu {
     EXPECT_EQ(fmi2GetReal(c, r.data(), r.size(), x.data()), fmi2OK);
     return x;
   }
-  Log log;
-
- private:
-  fmi2CallbackFunctions cb_;
-
- public:
-  fmi2Component c = nullptr;
 };
 
 // One mode of frequency f (unit modal mass) at a single node.
@@ -231,7 +191,8 @@ TEST(StructureFmu, GeometryOriginAndAxesMapTheFileToBodyAxes) {
   const Eigen::Vector3d o(0.3, -1.2, 2.5);
   for (int i = 0; i < geo.nNodes(); ++i) {
     geo.nodes[i] = A.transpose() * geo.nodes[i] + o;
-    for (int r = 0; r < 2; ++r) geo.phi.middleRows<3>(6 * i + 3 * r) = A.transpose() * geo.phi.middleRows<3>(6 * i + 3 * r);
+    for (int r = 0; r < 2; ++r)
+      geo.phi.middleRows<3>(6 * i + 3 * r) = A.transpose() * geo.phi.middleRows<3>(6 * i + 3 * r);
     geo.masses[i].J = A.transpose() * geo.masses[i].J * A;
   }
   geo.geometric_stiffness.clear();
@@ -358,7 +319,8 @@ TEST(StructureFmu, BadInputsGiveErrorsWithMessages) {
   failsAtInit([](Fmu& f) { f.setReal(vr::damping_ratio, -0.01); }, "'damping_ratio' = -0.010000 must be >= 0");
   failsAtInit([](Fmu& f) { f.setString(vr::integrator, "euler"); }, "'integrator' = 'euler' must be rk4 or bdf");
   failsAtInit([](Fmu& f) { f.setInt(vr::monitor_node_2, 999); }, "'monitor_node[2]' = 999 is not a node");
-  failsAtInit([](Fmu& f) { f.setString(vr::geometry_axes, "-x +y +z"); }, "geometry.axes = '-x +y +z': is a reflection");
+  failsAtInit([](Fmu& f) { f.setString(vr::geometry_axes, "-x +y +z"); },
+              "geometry.axes = '-x +y +z': is a reflection");
   failsAtInit([](Fmu& f) { f.setString(vr::geometry_axes, "x y"); }, "geometry.axes = 'x y': expected three tokens");
   // A broken model file: the error carries file and line.
   const std::string bad = ::testing::TempDir() + "/ffs_bad.modal";
@@ -372,7 +334,8 @@ TEST(StructureFmu, OneWayCouplingReproducesTheMonolithicPendulum) {
   // Drive the FMU with the rigid motion of the monolithic oracle (linear inputs within each
   // macro step, as fmi2SetRealInputDerivatives gives): the elastic response agrees.
   const int n = 4;
-  const st::ModalModel m = st::readModalModel(std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal").truncated(n);
+  const st::ModalModel m =
+      st::readModalModel(std::string(FLEXFLIGHT_STRUCTURE_RESOURCES) + "/pendulum.modal").truncated(n);
   const st::ModalIntegrals I(m, n);
   st::RigidFlexibleSolver oracle(I, st::RigidConstraint::Hinge);
   Fmu fmu;
