@@ -15,7 +15,7 @@ add_custom_command(OUTPUT ${flap_mesh}
 add_custom_target(aero_fmu_test_meshes DEPENDS ${mm_mesh} ${flap_mesh})
 add_executable(aero_fmu_tests aero_fmu_tests.cpp aero_fmu_euler_tests.cpp)
 target_link_libraries(aero_fmu_tests PRIVATE aero_model flexflight_aero_models flexflight_modal GTest::gtest_main)
-target_include_directories(aero_fmu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(aero_fmu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/.. ${PROJECT_SOURCE_DIR}/tests/unit)  # plate.hpp: rigid modes
 target_compile_definitions(aero_fmu_tests PRIVATE
   FLEXFLIGHT_AERO_RESOURCES="${CMAKE_BINARY_DIR}/fmu_aero/fmu"
   FLEXFLIGHT_AERO_MM_MESH="${mm_mesh}"

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "aero_models/plate.hpp"
 #include "aero_variables.hpp"
 #include "flexflight/modal/modal_model.hpp"
 #include "fmi2/fmi2Functions.h"
@@ -38,29 +39,9 @@ class Fmu : public flexflight::test::Instance {
 // Rigid "modes" of the packaged wing on its beam line (geometry frame, x chordwise, z up):
 // translation z, translation x, rotation about the y axis through the origin.
 inline std::string rigidModes(const std::string& name, double shift_y = 0.0) {
-  namespace st = flexflight::modal;
-  st::ModalModel m;
-  for (int j = 0; j <= 10; ++j) {
-    m.node_ids.push_back(j + 1);
-    m.nodes.emplace_back(0.15, 0.1 * j + shift_y, 0.0);
-  }
-  const int N = static_cast<int>(m.nodes.size());
-  m.has_rotations = true;
-  m.phi = Eigen::MatrixXd::Zero(6 * N, 3);
-  for (int s = 0; s < N; ++s) {
-    m.phi(6 * s + 2, 0) = 1.0;
-    m.phi(6 * s + 0, 1) = 1.0;
-    const Eigen::Vector3d th(0, 1, 0);
-    m.phi.block<3, 1>(6 * s, 2) = th.cross(m.nodes[s]);
-    m.phi.block<3, 1>(6 * s + 3, 2) = th;
-  }
-  m.frequency_hz = Eigen::VectorXd::Constant(3, 1.0);
-  m.generalized_mass = Eigen::VectorXd::Constant(3, 1.0);
-  m.generalized_stiffness = Eigen::VectorXd::Constant(3, std::pow(2 * M_PI, 2));
-  m.damping_ratio = Eigen::VectorXd::Zero(3);
-  const std::string path = ::testing::TempDir() + "/ffa_" + name + ".modal";
-  st::writeModalModel(m, path);
-  return path;
+  std::vector<Eigen::Vector3d> nodes;
+  for (int j = 0; j <= 10; ++j) nodes.emplace_back(0.15, 0.1 * j + shift_y, 0.0);
+  return rigidModesFile(name, nodes);
 }
 
 }  // namespace fftest

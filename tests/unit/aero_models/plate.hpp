@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "flexflight/aero/mesh.hpp"
 #include "flexflight/aero/piston.hpp"
@@ -59,14 +60,13 @@ inline ae::AeroConfig plateConfig(double M, double alpha, int order, bool van_dy
 // A modal model file with rigid "modes" of the plate: translation z, translation x, rotation
 // about the y axis through the origin (translations theta x r, rotations theta), on a 3 x 3 grid
 // of structural nodes in the plate's plane.
-inline std::string rigidModesFile(const std::string& name) {
+inline std::string rigidModesFile(const std::string& name, const std::vector<Eigen::Vector3d>& nodes) {
   namespace st = flexflight::modal;
   st::ModalModel m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      m.node_ids.push_back(1 + 3 * i + j);
-      m.nodes.emplace_back(0.5 * i, 0.5 * j, 0.0);
-    }
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    m.node_ids.push_back(static_cast<int>(k) + 1);
+    m.nodes.push_back(nodes[k]);
+  }
   const int N = static_cast<int>(m.nodes.size());
   m.has_rotations = true;
   m.phi = Eigen::MatrixXd::Zero(6 * N, 3);
@@ -84,6 +84,13 @@ inline std::string rigidModesFile(const std::string& name) {
   const std::string path = ::testing::TempDir() + "/ffa_" + name + ".modal";
   st::writeModalModel(m, path);
   return path;
+}
+
+inline std::string rigidModesFile(const std::string& name) {
+  std::vector<Eigen::Vector3d> nodes;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) nodes.emplace_back(0.5 * i, 0.5 * j, 0.0);
+  return rigidModesFile(name, nodes);
 }
 
 inline ae::AeroInputs rest(int n_modes = 0) {
