@@ -10,6 +10,8 @@ set(FLEXFLIGHT_PLATE_WING_MODAL ${PROJECT_BINARY_DIR}/examples/plate_wing/plate_
     CACHE INTERNAL "modal model of examples/plate_wing (build product)")
 add_custom_command(
   OUTPUT ${FLEXFLIGHT_PLATE_WING_MODAL}
+  # Makefile generators do not create an output's directory (Ninja does).
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/examples/plate_wing
   COMMAND flexflight_modes ${PROJECT_SOURCE_DIR}/examples/plate_wing/plate_wing.fe -o ${FLEXFLIGHT_PLATE_WING_MODAL}
   DEPENDS flexflight_modes ${PROJECT_SOURCE_DIR}/examples/plate_wing/plate_wing.fe
   COMMENT "Modal model of the plate-like wing (aero and structure FMU resource)" VERBATIM)

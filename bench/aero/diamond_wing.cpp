@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "bench_process.hpp"
+#include "flexflight/aero/sharp_edges.hpp"
 #include "flexflight/aero/solver.hpp"
 
 using namespace flexflight::aero;
@@ -66,14 +67,14 @@ int run(int argc, char** argv) {
                  "usage: %s <mesh.msh> [--flux roe|ausm+up] [--max-iter N] [--orders X] [--cfl C] [--cfl-max C]"
                  " [--growth G] [--tol T] [--csv file] [--threads 1,2] [--sweep levels|blocks]"
                  " [--no-limiter] [--venkat-k K] [--linear lusgs|implicit] [--krylov-tol T] [--wall-csv file]"
-                 " [--wall-pressure reconstructed|nodal] [--wall-flux nodal|reconstructed]\n",
+                 " [--wall-pressure reconstructed|nodal] [--wall-flux nodal|reconstructed] [--sharp-edges DEG]\n",
                  argv[0]);
     return 2;
   }
   const std::string path = argv[1];
   SolverOptions opt;  // Roe, second order, Venkatakrishnan, LU-SGS
   int max_iter = 3000;
-  double orders = 8, tol = 1e-3;
+  double orders = 8, tol = 1e-3, sharp_deg = 0;
   std::string csv, wall_csv;
   WallPressure wall_pressure = WallPressure::Reconstructed;
   std::vector<int> threads{1, 2};
@@ -132,7 +133,9 @@ int run(int argc, char** argv) {
         return 2;
       }
       opt.sweep_parallel = v == "blocks" ? SweepParallel::Blocks : SweepParallel::Levels;
-    } else if (a == "--threads") {
+    } else if (a == "--sharp-edges")
+      sharp_deg = std::atof(arg(k, argc, argv));
+    else if (a == "--threads") {
       threads.clear();
       for (const std::string& t : flexflight::bench::splitCommas(arg(k, argc, argv)))
         threads.push_back(std::atoi(t.c_str()));
@@ -144,7 +147,8 @@ int run(int argc, char** argv) {
 
   const long rss0 = statusKiB("VmRSS:");
   const auto tr0 = std::chrono::steady_clock::now();
-  const Mesh mesh = readGmsh(path);
+  Mesh mesh = readGmsh(path);
+  const SharpEdgeSplit split = splitSharpEdges(mesh, {"body"}, sharp_deg * M_PI / 180);
   const double read_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - tr0).count();
   const int cells = mesh.nCells();
   // OpenFOAM case units: p = 1, T = 1 with the forwardStep gas -> rho = 1.4, c = 1; M = 2.
@@ -155,6 +159,10 @@ int run(int argc, char** argv) {
   const double q = 0.5 * inf.rho * 4.0, S_ref = 0.5;
 
   std::printf("mesh %s: %d cells, %d nodes; read %.2f s\n", path.c_str(), cells, int(mesh.x.size()), read_wall);
+  if (sharp_deg > 0)
+    std::printf("sharp edges (> %g deg): %d nodes split, %d copies, %d split faces, %d left whole%s%s\n", sharp_deg,
+                split.nodes, split.copies, split.faces, split.refused, split.refused ? ": " : "",
+                split.why_refused.c_str());
   std::printf(
       "flux %s, order %d, limiter %s (K %g), %s, cfl %g -> %g (x%g), stop at %g decades or "
       "%d iterations, tolerance %g\n",

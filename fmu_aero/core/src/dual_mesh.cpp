@@ -13,7 +13,8 @@
 namespace flexflight::aero {
 namespace {
 
-// Sorted neighbour lists of every node, from the mesh's edge list.
+// Sorted neighbour lists of every node, from the mesh's edge list and the edges between the
+// copies of split nodes.
 std::vector<std::vector<int>> nodeGraph(const Mesh& m) {
   std::vector<int> ei, ej;
   meshEdges(m, ei, ej);
@@ -21,6 +22,16 @@ std::vector<std::vector<int>> nodeGraph(const Mesh& m) {
   for (std::size_t e = 0; e < ei.size(); ++e) {  // (i, j) sorted: every list comes out sorted
     g[ei[e]].push_back(ej[e]);
     g[ej[e]].push_back(ei[e]);
+  }
+  if (m.nSplitFaces() > 0) {
+    for (int f = 0; f < m.nSplitFaces(); ++f) {
+      g[m.split_node[f]].push_back(m.split_twin[f]);
+      g[m.split_twin[f]].push_back(m.split_node[f]);
+    }
+    for (auto& l : g) {
+      std::sort(l.begin(), l.end());
+      l.erase(std::unique(l.begin(), l.end()), l.end());
+    }
   }
   return g;
 }
@@ -165,6 +176,31 @@ void faceBoundaryTriangles(const Mesh& mesh, int b, const std::array<const doubl
   }
 }
 
+// The corner share of split face f at its split node p (Mesh::split_node), the quadrilateral
+// (x_p, midpoint to the next node, face centroid, midpoint to the previous node) as the two
+// triangles (x_p, m_next, cf) and (m_prev, x_p, cf), oriented as the face (from p's control
+// volume into its twin's): visit(a, b, c) per triangle.
+template <int L, class Visit>
+void splitFaceTriangles(const Mesh& mesh, int f, const std::array<const double*, L>& x, Visit&& visit) {
+  const int k0 = mesh.split_ptr[f], fs = mesh.split_ptr[f + 1] - k0;
+  const int* fn = &mesh.split_nodes[k0];
+  const int k = static_cast<int>(std::find(fn, fn + fs, mesh.split_node[f]) - fn);
+  const int p = fn[k], q = fn[(k + 1) % fs], r = fn[(k + fs - 1) % fs];
+  Points<L> xp, mq, mr, cf{};
+  for (int l = 0; l < L; ++l) {
+    for (int v = 0; v < fs; ++v)
+      for (int a = 0; a < 3; ++a) cf[l][a] += x[l][3 * fn[v] + a];
+    for (int a = 0; a < 3; ++a) {
+      cf[l][a] /= fs;
+      xp[l][a] = x[l][3 * p + a];
+      mq[l][a] = 0.5 * (x[l][3 * p + a] + x[l][3 * q + a]);
+      mr[l][a] = 0.5 * (x[l][3 * r + a] + x[l][3 * p + a]);
+    }
+  }
+  visit(xp, mq, cf);
+  visit(mr, xp, cf);
+}
+
 template <int L, class Visit>
 void forEachBoundaryTriangle(const Mesh& mesh, const std::array<const double*, L>& x, Visit&& visit) {
   for (int b = 0; b < mesh.nFaces(); ++b) faceBoundaryTriangles<L>(mesh, b, x, visit);
@@ -303,6 +339,8 @@ DualMesh buildDualMesh(Mesh& mesh, const DualOptions& opt) {
     for (int e = 0; e < t.n_edges; ++e) d.cell_edge.push_back(edge_of[key(cn[t.edge[e][0]], cn[t.edge[e][1]])]);
     d.cell_edge_ptr[c + 1] = static_cast<int>(d.cell_edge.size());
   }
+  d.split_edge.resize(mesh.nSplitFaces());
+  for (int f = 0; f < mesh.nSplitFaces(); ++f) d.split_edge[f] = edge_of[key(mesh.split_node[f], mesh.split_twin[f])];
 
   // Boundary vertices, one per (node, marker), sorted by node.
   std::vector<std::pair<int, int>> bv;
@@ -394,6 +432,17 @@ void dualPass(const Mesh& mesh, const DualMesh& d, const CellArrays& cells, cons
     }
   } else {
     forEachDualTriangle<L>(cells, x, triangle);
+  }
+  // The dual faces between the copies of split nodes (flat through the node: no volume).
+  for (int f = 0; f < mesh.nSplitFaces(); ++f) {
+    const int e = d.split_edge[f];
+    const double sign = mesh.split_node[f] < mesh.split_twin[f] ? 1.0 : -1.0;  // edge_i[e] < edge_j[e]
+    splitFaceTriangles<L>(mesh, f, x, [&](const Points<L>& a, const Points<L>& b, const Points<L>& c) {
+      const Vec3 s = triangleAreaVector(a[l1], b[l1], c[l1]);
+      if (metrics)
+        for (int r = 0; r < 3; ++r) out.S[3 * e + r] += sign * s[r];
+      if (swept) out.swept_edge[e] += sign * sweptVolume(a[0], b[0], c[0], a[l1], b[l1], c[l1], s);
+    });
   }
   auto share = [&](int kp, int kq, const Points<L>& xp, const Points<L>& m, const Points<L>& xq, const Points<L>& cf) {
     const Vec3 sp = triangleAreaVector(xp[l1], m[l1], cf[l1]);
@@ -545,6 +594,14 @@ void computeFaceMoments(const Mesh& mesh, const DualMesh& d, const std::vector<d
         add(&P_edge[9 * static_cast<std::size_t>(e)], o, m[0], ce[0], cf[0], triangleAreaVector(m[0], ce[0], cf[0]),
             sign);
       });
+  for (int f = 0; f < mesh.nSplitFaces(); ++f) {
+    const double sign = mesh.split_node[f] < mesh.split_twin[f] ? 1.0 : -1.0;
+    const Vec3 o = at(x, mesh.split_node[f]);  // the midpoint of an edge of no length
+    splitFaceTriangles<1>(mesh, f, {x.data()}, [&](const Points<1>& a, const Points<1>& b, const Points<1>& c) {
+      add(&P_edge[9 * static_cast<std::size_t>(d.split_edge[f])], o, a[0], b[0], c[0],
+          triangleAreaVector(a[0], b[0], c[0]), sign);
+    });
+  }
   forEachBoundaryTriangle<1>(
       mesh, {x.data()},
       [&](int kp, int kq, const Points<1>& xp, const Points<1>& m, const Points<1>& xq, const Points<1>& cf) {

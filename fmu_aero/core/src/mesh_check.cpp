@@ -10,27 +10,6 @@
 namespace flexflight::aero {
 namespace {
 
-using FaceKey = std::array<int, 4>;
-
-struct FaceKeyHash {
-  std::size_t operator()(const FaceKey& k) const {
-    std::size_t h = 1469598103934665603ull;
-    for (int v : k) h = (h ^ static_cast<std::size_t>(v + 1)) * 1099511628211ull;
-    return h;
-  }
-};
-
-FaceKey keyOf(const int* nodes, int n) {
-  FaceKey k{-1, -1, -1, -1};
-  for (int i = 0; i < n; ++i) {
-    // Insertion sort of at most four node indices.
-    int j = i;
-    for (; j > 0 && k[j - 1] > nodes[i]; --j) k[j] = k[j - 1];
-    k[j] = nodes[i];
-  }
-  return k;
-}
-
 Vec3 sub(const Vec3& a, const Vec3& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
@@ -99,6 +78,14 @@ void Mesh::renumberNodes(const std::vector<int>& new_of_old) {
   node_tag = std::move(nt);
   for (int& v : cell_nodes) v = new_of_old[v];
   for (int& v : face_nodes) v = new_of_old[v];
+  for (int& v : split_nodes) v = new_of_old[v];
+  for (int& v : split_node) v = new_of_old[v];
+  for (int& v : split_twin) v = new_of_old[v];
+  if (!node_parent.empty()) {
+    std::vector<int> np(node_parent.size());
+    for (std::size_t i = 0; i < node_parent.size(); ++i) np[new_of_old[i]] = new_of_old[node_parent[i]];
+    node_parent = std::move(np);
+  }
 }
 
 void checkMesh(Mesh& m) {
@@ -164,7 +151,7 @@ void checkMesh(Mesh& m) {
     for (int f = 0; f < t.n_faces; ++f) {
       int fn[4];
       for (int k = 0; k < t.face_size[f]; ++k) fn[k] = cn[t.face[f][k]];
-      auto [it, fresh] = faces.try_emplace(keyOf(fn, t.face_size[f]), Owner{c, f, 0});
+      auto [it, fresh] = faces.try_emplace(faceKey(fn, t.face_size[f]), Owner{c, f, 0});
       if (++it->second.count > 2)
         throw MeshError(src + ": face (nodes " + tagList(m, fn, t.face_size[f]) +
                         ") is shared by more than two cells, e.g. element " + std::to_string(m.cell_tag[c]) +
@@ -176,7 +163,7 @@ void checkMesh(Mesh& m) {
   for (int b = 0; b < m.nFaces(); ++b) {
     int* fn = &m.face_nodes[m.face_ptr[b]];
     const int fs = m.face_ptr[b + 1] - m.face_ptr[b];
-    const FaceKey key = keyOf(fn, fs);
+    const FaceKey key = faceKey(fn, fs);
     const std::string where = "surface element " + std::to_string(m.face_tag[b]) + " (marker '" +
                               m.marker_names[m.face_marker[b]] + "', nodes " + tagList(m, fn, fs) + ")";
     const auto it = faces.find(key);

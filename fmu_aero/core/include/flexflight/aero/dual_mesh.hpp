@@ -66,6 +66,10 @@ struct DualMesh {
   /// and all lower-numbered neighbours in lower levels (Sharov & Nakahashi 1998).
   std::vector<int> level_ptr;
 
+  /// Edge between the two copies of a split node, for each split face (Mesh::split_node): its
+  /// dual face is the sum of the faces' corner shares (sharp_edges.hpp); it has no length.
+  std::vector<int> split_edge;
+
   std::vector<int> cell_edge;  ///< global edge of each local edge of each cell (cell-major)
   std::vector<int> cell_edge_ptr;
   int nColours() const { return static_cast<int>(colour_ptr.size()) - 1; }

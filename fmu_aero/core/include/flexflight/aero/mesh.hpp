@@ -40,9 +40,19 @@ struct Mesh {
   std::vector<std::int64_t> face_tag;  ///< Gmsh element tag of the surface element
   std::vector<std::string> marker_names;
 
+  /// Nodes split at sharp wall edges (splitSharpEdges, sharp_edges.hpp); all empty otherwise.
+  /// node_parent[i]: the node a copy was made from (i for the others). A split face is a cell
+  /// face between the cells of two copies of one node: its nodes as the cell on split_node's side
+  /// lists them (outward of that cell), split_node[f] the copy on that side (one of the face's
+  /// nodes) and split_twin[f] the copy on the other side. Its share of split_node's corner is the
+  /// dual face between the two copies' control volumes.
+  std::vector<int> node_parent;
+  std::vector<int> split_ptr{0}, split_nodes, split_node, split_twin;
+
   int nNodes() const { return static_cast<int>(x.size()); }
   int nCells() const { return static_cast<int>(cell_type.size()); }
   int nFaces() const { return static_cast<int>(face_marker.size()); }
+  int nSplitFaces() const { return static_cast<int>(split_node.size()); }
   /// Index of a marker by its physical-group name; throws MeshError listing the known names.
   int marker(const std::string& name) const;
   /// Renumber nodes: new index of old node i is new_of_old[i].
