@@ -25,15 +25,19 @@ struct SharpEdgeSplit {
 /// Splits every node of the wall markers at which the faces of those markers around it fall into
 /// two or more smooth groups: adjacent faces (sharing an edge through the node) whose normals
 /// differ by more than `angle` [rad] belong to different groups. Each group keeps a copy of the
-/// node (same position and tag); every cell around the node goes to one copy: a cell with a face
-/// of a group to that group, the others to the group whose mean normal points most towards the
-/// cell's centroid (the bisector of the edge). Cells and boundary faces are renumbered to their
-/// copy, and the faces between the cells of two copies are listed in Mesh::split_*, from which
-/// buildDualMesh makes the edge between the copies. A node is left whole, and counted in
-/// `refused`, when its wall faces belong to more than one marker (their prescribed motions could
-/// differ), when one cell has faces in two groups, or when a group's cells are not connected
-/// through faces at the node. angle <= 0 splits nothing. Throws MeshError for an unknown marker
-/// or a mesh that was split already.
+/// node (same position and tag), and at a knife edge (the groups' tangents, pointing away from
+/// the node, within 120 degrees of each other: the fluid wraps more than 240 degrees round it,
+/// as at a leading or trailing edge or a wing tip) the cells behind every face get a copy of
+/// their own, without wall. Every cell around the node goes to one copy: a cell with a face of a
+/// group to that group; the others by a priority flood through the faces at the node, each to
+/// the group its centroid faces most (so the groups are connected and meet near the bisector).
+/// Cells and boundary faces are renumbered to their copy, and the faces between the cells of
+/// two copies are listed in Mesh::split_*, from which buildDualMesh makes the edge between the
+/// copies (no length: first order across it). A node is left whole, counted in `refused` and
+/// named in `why_refused`, when its wall faces belong to more than one marker (their prescribed
+/// motions could differ), when one cell has faces in two groups, or when one group's cells are
+/// not connected through faces at the node. angle <= 0 splits nothing. Throws MeshError for an
+/// unknown marker or a mesh that was split already.
 SharpEdgeSplit splitSharpEdges(Mesh& mesh, const std::vector<std::string>& wall_markers, double angle);
 
 }  // namespace flexflight::aero
