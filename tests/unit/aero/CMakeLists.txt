@@ -69,6 +69,8 @@ aero_mesh(diamond_slab_25k ${slab_geo} -setnumber hb 0.0315 -setnumber hf 0.126 
 aero_mesh(diamond_slab_100k ${slab_geo} -setnumber hb 0.0198 -setnumber hf 0.079 BINARY)
 aero_mesh(diamond_slab_200k ${slab_geo} -setnumber hb 0.015 -setnumber hf 0.065 BINARY)
 aero_mesh(diamond_slab_ybox1 ${slab_geo} -setnumber hb 0.025 -setnumber hf 0.1 -setnumber ybox 1 BINARY)
+# The same airfoil in one layer of prisms (test_sharp_edges.cpp: split nodes on prisms and quads).
+aero_mesh(diamond_prisms diamond_prisms.geo)
 # Manufactured-solution grid sequences (test_mms.cpp): unit cube, tetrahedra and mixed cells.
 foreach(N 8 16 32)
   aero_mesh(mms_tet_${N} cube.geo -setnumber N ${N} -setnumber cells 0 BINARY)
@@ -101,6 +103,7 @@ add_custom_target(aero_test_meshes DEPENDS ${aero_meshes})
 add_executable(aero_unit_tests
   test_mesh.cpp
   test_dual.cpp
+  test_sharp_edges.cpp
   test_flux.cpp
   test_block_solver.cpp)
 add_executable(aero_flow_tests

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "conservation_checks.hpp"
 #include "flexflight/aero/solver.hpp"
 #include "flexflight/errors.hpp"
 #include "wedge_case.hpp"
@@ -40,20 +41,6 @@ std::vector<double> movedGrid(const std::vector<double>& x0, double t) {
   return x;
 }
 
-// Largest deviation from the free stream, each conservative variable scaled by its free-stream
-// magnitude (rho, rho c, rho c^2).
-double freeStreamDeviation(const Solver& s) {
-  const FreeStream& inf = s.freeStream();
-  const double c = s.gas().soundSpeed(inf.rho, inf.p);
-  double Winf[kNVar] = {inf.rho, inf.V[0], inf.V[1], inf.V[2], inf.p}, Uinf[kNVar];
-  s.gas().conservative(Winf, Uinf);
-  const double scale[kNVar] = {inf.rho, inf.rho * c, inf.rho * c, inf.rho * c, inf.rho * c * c};
-  double worst = 0;
-  for (std::size_t i = 0; i < s.state().size(); ++i)
-    worst = std::max(worst, std::fabs(s.state()[i] - Uinf[i % kNVar]) / scale[i % kNVar]);
-  return worst;
-}
-
 constexpr double kDt[] = {0.02, 0.02, 0.013, 0.031, 0.017, 0.02, 0.009, 0.025, 0.02, 0.015};
 }  // namespace
 
@@ -71,7 +58,7 @@ TEST(AeroAle, FreeStreamPreservedUnderDeformationRotationTranslationVariableBdf2
       for (int i = 0; i < s.geometry().nNodes(); ++i)
         vol_change = std::max(vol_change, std::fabs(s.geometry().volume()[i] / s.geometry().volumeN()[i] - 1));
       const auto r = s.step(dt, 3, 12);
-      worst = std::max(worst, freeStreamDeviation(s));
+      worst = std::max(worst, test::freeStreamDeviation(s));
       EXPECT_LT(r.residual0, 1e-9);
     }
     std::printf(
@@ -93,7 +80,7 @@ TEST(AeroAle, FreeStreamPreservedUnderRigidTransformsOfTheReferenceGrid) {
     t += dt;
     s.setNextRigidTransform(RigidTransform::about({0.5, 0.5, 0.5}, {1, 2, -1}, 2.0 * t, {3 * t, 0, -t}));
     s.step(dt, 3, 12);
-    worst = std::max(worst, freeStreamDeviation(s));
+    worst = std::max(worst, test::freeStreamDeviation(s));
   }
   std::printf("rigid transforms: free-stream deviation after 20 variable BDF2 steps %.3e\n", worst);
   EXPECT_LT(worst, 5e-14);

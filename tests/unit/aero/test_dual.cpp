@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "conservation_checks.hpp"
 #include "flexflight/aero/dual_mesh.hpp"
 #include "flexflight/aero/solver.hpp"
 
@@ -12,29 +13,6 @@ using namespace flexflight::aero;
 namespace {
 std::string meshPath(const std::string& name) {
   return std::string(AERO_MESH_DIR) + "/" + name;
-}
-
-// Largest |sum of outward dual-face areas| of a node relative to its total face area.
-double closureError(const DualMesh& d) {
-  std::vector<double> sum(3 * d.n_nodes, 0.0), mag(d.n_nodes, 0.0);
-  for (int e = 0; e < d.n_edges; ++e) {
-    const double a =
-        std::sqrt(d.S[3 * e] * d.S[3 * e] + d.S[3 * e + 1] * d.S[3 * e + 1] + d.S[3 * e + 2] * d.S[3 * e + 2]);
-    for (int k = 0; k < 3; ++k) {
-      sum[3 * d.edge_i[e] + k] += d.S[3 * e + k];
-      sum[3 * d.edge_j[e] + k] -= d.S[3 * e + k];
-    }
-    mag[d.edge_i[e]] += a;
-    mag[d.edge_j[e]] += a;
-  }
-  for (int b = 0; b < d.n_bvert; ++b)
-    for (int k = 0; k < 3; ++k) sum[3 * d.bv_node[b] + k] += d.bv_S[3 * b + k];
-  double worst = 0;
-  for (int i = 0; i < d.n_nodes; ++i)
-    worst = std::max(
-        worst, std::sqrt(sum[3 * i] * sum[3 * i] + sum[3 * i + 1] * sum[3 * i + 1] + sum[3 * i + 2] * sum[3 * i + 2]) /
-                   mag[i]);
-  return worst;
 }
 
 double sum(const std::vector<double>& v) {
@@ -50,7 +28,7 @@ TEST_P(DualOnMesh, ClosedDualCellsAndVolumes) {
   const std::string f = GetParam().first;
   Mesh m = readGmsh(f[0] == '/' ? f : meshPath(f));
   const DualMesh d = buildDualMesh(m);
-  EXPECT_LT(closureError(d), 1e-14) << f;
+  EXPECT_LT(test::closureError(d), 1e-14) << f;
   EXPECT_NEAR(sum(d.volume), GetParam().second, 1e-13 * GetParam().second) << f;
   for (double v : d.volume) EXPECT_GT(v, 0);
 }

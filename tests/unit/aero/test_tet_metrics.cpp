@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "conservation_checks.hpp"
 #include "flexflight/aero/dual_mesh.hpp"
 #include "flexflight/aero/tet_metrics.hpp"
 
@@ -182,21 +183,15 @@ TEST(AeroTetMetrics, MovingPassOnAllCellKindsKeepsTheGcl) {
     computeMovingMetrics(mesh, d, x0, x1, localCellTraversal(mesh, d), mm);
     DualMesh fixed = d;
     computeMetrics(mesh, x1, fixed);
-    double dS = 0, S_max = 0, dV = 0, gcl = 0, change = 0;
+    double dS = 0, S_max = 0, dV = 0, change = 0;
     for (std::size_t k = 0; k < mm.S.size(); ++k) {
       dS = std::max(dS, std::fabs(mm.S[k] - fixed.S[k]));
       S_max = std::max(S_max, std::fabs(fixed.S[k]));
     }
     for (std::size_t k = 0; k < mm.bv_S.size(); ++k) dS = std::max(dS, std::fabs(mm.bv_S[k] - fixed.bv_S[k]));
-    std::vector<double> sum(d.n_nodes, 0.0);
-    for (int e = 0; e < d.n_edges; ++e) {
-      sum[d.edge_i[e]] += mm.swept_edge[e];
-      sum[d.edge_j[e]] -= mm.swept_edge[e];
-    }
-    for (int b = 0; b < d.n_bvert; ++b) sum[d.bv_node[b]] += mm.swept_bvert[b];
+    const double gcl = test::gclError(d, d.volume, mm.volume, mm.swept_edge, mm.swept_bvert);
     for (int i = 0; i < d.n_nodes; ++i) {
       dV = std::max(dV, std::fabs(mm.volume[i] / fixed.volume[i] - 1));
-      gcl = std::max(gcl, std::fabs(sum[i] - (mm.volume[i] - d.volume[i])) / d.volume[i]);
       change = std::max(change, std::fabs(mm.volume[i] / d.volume[i] - 1));
     }
     std::printf(
