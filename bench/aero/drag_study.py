@@ -167,7 +167,7 @@ def settled_fraction(d, r, tol=1e-3):
         while k > 0 and abs(fx[k - 1] - fx[-1]) <= tol * abs(fx[-1]):
             k -= 1
         return min(1.0, (k + 1) / len(fx))
-    tag = {'--no-limiter': '_nolim', 'ybox': '_ybox1', '--wall-flux reconstructed': '_wf'}
+    tag = {'--no-limiter': '_nolim', 'ybox': '_ybox1', '--wall-flux reconstructed': '_wf', '--sharp-edges': '_split'}
     suffix = next((v for key, v in tag.items() if key in r.get('command', '')), '')
     fam = r['family'].replace(' nodal p', '')
     for log in (f"core_{fam}_{r['size']}{suffix}.log", f"core_{r['size']}.log"):
@@ -208,6 +208,8 @@ def main(argv):
         tag = ' no limiter' if '--no-limiter' in cmd else (' ybox 1' if 'ybox' in cmd else '')
         if '--wall-flux reconstructed' in cmd:
             tag += ' wall flux reconstructed'
+        if '--sharp-edges' in cmd:
+            tag += ' split edges'
         groups.setdefault((r['solver'], r['family'] + tag), []).append(r)
     for rs in groups.values():
         rs.sort(key=lambda r: int(r['unknowns']))

@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -402,14 +403,22 @@ TEST(Npy, StringOutputOfARunIsRefusedWithExitOne) {
 // .npy records shifted against the header's count, no gap in the rows.
 TEST(ResultFile, FailedWriteLeavesTheRowsBeforeItIntact) {
   const fs::path dir = fftest::tempDir("ff_efbig");
+  // The limit holds for every file the run writes, the unpacked FMU binaries too: a sanitized
+  // build's (4 MB) pass it before the run starts. Limits and run then grow by whole MiB past them.
+  std::uintmax_t so_bytes = 0;
+  for (const char* fmu : {"rigid_a", "rigid_b"})
+    for (const auto& e : fs::recursive_directory_iterator(kFmus / fmu / "binaries"))
+      if (e.is_regular_file()) so_bytes = std::max(so_bytes, e.file_size());
+  const rlim_t extra_mib = so_bytes > 1'000'000 ? (so_bytes >> 20) + 1 : 0;
   // 60001 rows (a row every step) of 5 columns: .npy 40 B a row, 1 MiB chunks of ~26000 rows.
-  const fs::path ssd = fftest::writeRigidScenario(
-      dir, kFmus, fftest::heavy(4),
-      {{"algorithm", "implicit"}, {"acceleration", "iqn-ils"}, {"extrapolation", "linear"}}, 60.0, 0.001);
+  const fs::path ssd =
+      fftest::writeRigidScenario(dir, kFmus, fftest::heavy(4),
+                                 {{"algorithm", "implicit"}, {"acceleration", "iqn-ils"}, {"extrapolation", "linear"}},
+                                 60.0 + 30.0 * static_cast<double>(extra_mib), 0.001);
   for (const char* format : {"npy", "csv"}) {
     const fs::path out = dir / format;
-    const rlim_t limit =
-        std::string(format) == "npy" ? 1'600'000 : 2'500'000;  // past the first chunk, short of the second
+    const rlim_t limit = (std::string(format) == "npy" ? 1'600'000 : 2'500'000) +
+                         (extra_mib << 20);  // past the first chunk, short of the second
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {

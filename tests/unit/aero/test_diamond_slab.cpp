@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "flexflight/aero/sharp_edges.hpp"
 #include "flexflight/aero/solver.hpp"
 #include "gas_dynamics.hpp"
 
@@ -37,12 +38,16 @@ struct SlabRun {
 
 // The benchmark's flow on one slab mesh (p = 1, rho = 1.4, |U| = 2, drag = Fx with p_ref = 1),
 // converged 7 decades, with the relative drag errors against shock-expansion theory.
-SlabRun slabRun(const std::string& mesh, SolverOptions opt = {}) {
+// sharp > 0: the mesh's sharp edges split first (splitSharpEdges at that angle [rad]).
+SlabRun slabRun(const std::string& mesh, SolverOptions opt = {}, double sharp = 0) {
   FreeStream inf;
   inf.rho = 1.4;
   inf.V = {2.0, 0.0, 0.0};
   inf.p = 1.0;
-  Solver s(readGmsh(meshPath(mesh)), opt, inf);
+  Mesh grid = readGmsh(meshPath(mesh));
+  const SharpEdgeSplit split = splitSharpEdges(grid, {"body"}, sharp);
+  EXPECT_EQ(split.refused, 0) << split.why_refused;
+  Solver s(std::move(grid), opt, inf);
   s.setBoundary("inlet", BoundaryKind::SupersonicInflow);
   s.setBoundary("outlet", BoundaryKind::SupersonicOutflow);
   s.setBoundary("symmetry", BoundaryKind::Symmetry);
@@ -198,4 +203,27 @@ TEST(AeroDiamondSlab, NeitherTheLimiterNorTheFarFieldIsTheCause) {
   const SlabRun far = slabRun("diamond_slab_ybox1.msh");
   EXPECT_EQ(far.nodes, 3160);
   EXPECT_NEAR(100 * far.nodal, -1.28, 0.02);
+}
+
+TEST(AeroDiamondSlab, SplitSharpEdgesRemoveMostOfTheEdgeError) {
+  // The uniform sequence of DragConvergesAtFirstOrderFromTheSharpEdges with the leading edge,
+  // ridge and trailing edge split (splitSharpEdges at 2 degrees; the faces meet at 4.58): one
+  // state per face and one in front of / behind the knife edges (docs/aero.md, "Drag at sharp
+  // edges"). Nodal and reconstructed wall pressure, % from shock-expansion theory.
+  const char* meshes[] = {"diamond_slab_12k.msh", "diamond_slab_25k.msh", "diamond_slab.msh", "diamond_slab_100k.msh",
+                          "diamond_slab_200k.msh"};
+  const double nodal[] = {-0.547, -0.336, -0.289, -0.247, -0.226};      // % (docs/aero.md)
+  const double reconstructed[] = {0.093, 0.093, 0.068, 0.034, -0.043};  // %
+  const double strip[] = {-1.028, -1.018, -1.017, -0.809, -0.589};      // %
+  for (int m = 0; m < 5; ++m) {
+    const SlabRun r = slabRun(meshes[m], {}, 2 * M_PI / 180);
+    EXPECT_NEAR(100 * r.nodal, nodal[m], 0.02) << meshes[m];
+    EXPECT_NEAR(100 * r.reconstructed, reconstructed[m], 0.02) << meshes[m];
+    // The leading edge's wall copies still stand for a control volume reaching up to the face's
+    // normal, across the shock (p 1.02-1.08 against p2 1.136): the strip x < 0.02 keeps most of
+    // its error, and the split gains at the ridge and the trailing edge.
+    EXPECT_NEAR(100 * r.strip, strip[m], 0.03) << meshes[m];
+    EXPECT_GT(r.p_le_min, 1.015) << meshes[m];
+    EXPECT_LT(r.p_le_max, 1.09) << meshes[m];
+  }
 }
