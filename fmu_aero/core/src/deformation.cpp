@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <tuple>
+#include <utility>
 
 #include "flexflight/aero/topology.hpp"
 #include "flexflight/errors.hpp"
@@ -175,11 +177,34 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
         }
       }
     }
+  // The copies of a node split at a sharp edge (sharp_edges.hpp) move as one node: the one behind
+  // a knife edge has no wall face, yet must go where its parent goes, or the split faces between
+  // them no longer close their control volumes. The roles merge (moving over fixed over free), and
+  // the springs are the unsplit mesh's, between the parents: one unknown per parent.
+  parent_.resize(n);
+  for (int i = 0; i < n; ++i) parent_[i] = mesh.node_parent.empty() ? i : mesh.node_parent[i];
+  for (int pass = 0; pass < 2; ++pass)  // copies into parents, then parents back into copies
+    for (int i = 0; i < n; ++i) {
+      if (parent_[i] == i) continue;
+      auto& from = pass == 0 ? role_[i] : role_[parent_[i]];
+      auto& to = pass == 0 ? role_[parent_[i]] : role_[i];
+      for (int c = 0; c < 3; ++c)
+        if (pass == 1 || from[c] == kWall || (from[c] == kFixed && to[c] == kFree)) to[c] = from[c];
+    }
 
   // Springs on the initial grid's edges: the mesh's one edge list (topology.hpp), as the dual
   // mesh's node graph; sorted by (i, j), which the edge look-up below relies on (the dual mesh's
   // own edge arrays are in colour-group order, and a MeshDeformation needs no DualMesh).
   meshEdges(mesh, ei_, ej_);
+  if (!mesh.node_parent.empty()) {
+    std::vector<std::pair<int, int>> pe(ei_.size());
+    for (std::size_t e = 0; e < ei_.size(); ++e) pe[e] = std::minmax(parent_[ei_[e]], parent_[ej_[e]]);
+    std::sort(pe.begin(), pe.end());
+    pe.erase(std::unique(pe.begin(), pe.end()), pe.end());
+    ei_.resize(pe.size());
+    ej_.resize(pe.size());
+    for (std::size_t e = 0; e < pe.size(); ++e) std::tie(ei_[e], ej_[e]) = pe[e];
+  }
   const std::size_t ne = ei_.size();
   k_.resize(ne);
   std::vector<double> scale(ne, 1.0);
@@ -196,7 +221,7 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
       const CellTopology& t = topology(mesh.cell_type[c]);
       const int* cn = &mesh.cell_nodes[mesh.cell_ptr[c]];
       for (int e = 0; e < t.n_edges; ++e) {
-        const int a = std::min(cn[t.edge[e][0]], cn[t.edge[e][1]]), b = std::max(cn[t.edge[e][0]], cn[t.edge[e][1]]);
+        const auto [a, b] = std::minmax(parent_[cn[t.edge[e][0]]], parent_[cn[t.edge[e][1]]]);
         // Edges of a node are contiguous in the sorted list: binary search within them.
         const auto lo = std::lower_bound(ei_.begin(), ei_.end(), a) - ei_.begin();
         const auto hi = std::upper_bound(ei_.begin(), ei_.end(), a) - ei_.begin();
@@ -206,7 +231,10 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
     }
     for (std::size_t e = 0; e < ne; ++e) scale[e] = std::pow(vmax / vmin[e], opt.exponent);
   } else if (opt.stiffening == Stiffening::WallDistance && !wall_nodes_.empty()) {
-    const std::vector<double> d = wallDistance(mesh, wall_nodes_, ei_, ej_);
+    std::vector<int> wall = wall_nodes_;  // seeds on the parents' edge graph
+    for (int& i : wall) i = parent_[i];
+    std::vector<double> d = wallDistance(mesh, wall, ei_, ej_);
+    for (int i = 0; i < n; ++i) d[i] = d[parent_[i]];  // copies: no edges of their own
     const double dmax = *std::max_element(d.begin(), d.end());
     for (std::size_t e = 0; e < ne; ++e) {
       const double dm = std::max(0.5 * (d[ei_[e]] + d[ej_[e]]), 1e-12 * dmax);
@@ -233,7 +261,7 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
     F->comps.push_back(c);
     F->free_of.assign(n, -1);
     for (int i = 0; i < n; ++i)
-      if (role_[i][c] == kFree) {
+      if (role_[i][c] == kFree && parent_[i] == i) {
         F->free_of[i] = static_cast<int>(F->free_node.size());
         F->free_node.push_back(i);
       }
@@ -259,7 +287,7 @@ MeshDeformation::MeshDeformation(const Mesh& mesh, const std::vector<std::string
           }
       }
       for (int i = 0; i < n; ++i)
-        if (!held[i])
+        if (!held[i] && parent_[i] == i)
           throw ConfigurationError(mesh.source + ": mesh deformation: " + nodeWhere(mesh, i) +
                                    " lies in a region with no moving or fixed boundary node (component " +
                                    std::to_string(c) + "); declare one of its markers fixed");
@@ -310,7 +338,8 @@ std::vector<Vec3> MeshDeformation::displacement(const std::vector<Vec3>& d_wall)
     throw ConfigurationError("mesh deformation: wall displacement has " + std::to_string(d_wall.size()) +
                              " entries, the mesh " + std::to_string(n) + " nodes");
   std::vector<Vec3> d(n, Vec3{0, 0, 0});
-  for (int i : wall_nodes_) d[i] = d_wall[i];
+  for (int i : wall_nodes_) d[parent_[i]] = d_wall[i];
+  for (int i = 0; i < n; ++i) d[i] = d[parent_[i]];  // copies with their parent
   for (const auto& F : factors_) {
     const int nf = static_cast<int>(F->free_node.size());
     if (nf == 0) continue;
@@ -322,6 +351,7 @@ std::vector<Vec3> MeshDeformation::displacement(const std::vector<Vec3>& d_wall)
     for (int a = 0; a < nf; ++a)
       for (int q = 0; q < nc; ++q) d[F->free_node[a]][F->comps[q]] = sol(a, q);
   }
+  for (int i = 0; i < n; ++i) d[i] = d[parent_[i]];
   return d;
 }
 
@@ -345,9 +375,10 @@ std::vector<Vec3> MeshDeformation::jacobiDisplacement(const std::vector<Vec3>& d
   std::vector<Vec3> d(n, Vec3{0, 0, 0}), next;
   double scale = 0;
   for (int i : wall_nodes_) {
-    d[i] = d_wall[i];
-    for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(d[i][c]));
+    d[parent_[i]] = d_wall[i];
+    for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(d_wall[i][c]));
   }
+  for (int i = 0; i < n; ++i) d[i] = d[parent_[i]];
   std::vector<double> ksum(n, 0.0);
   for (std::size_t e = 0; e < ei_.size(); ++e) {
     ksum[ei_[e]] += k_[e];
@@ -365,11 +396,12 @@ std::vector<Vec3> MeshDeformation::jacobiDisplacement(const std::vector<Vec3>& d
     double change = 0;
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) {
-        if (role_[i][c] != kFree) continue;
+        if (role_[i][c] != kFree || parent_[i] != i) continue;
         const double v = next[i][c] / ksum[i];
         change = std::max(change, std::abs(v - d[i][c]));
         d[i][c] = v;
       }
+    for (int i = 0; i < n; ++i) d[i] = d[parent_[i]];
     if (change <= tol * scale) {
       ++it;
       break;

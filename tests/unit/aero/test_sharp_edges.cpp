@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "conservation_checks.hpp"
+#include "flexflight/aero/deformation.hpp"
 #include "flexflight/aero/sharp_edges.hpp"
 #include "flexflight/aero/solver.hpp"
 #include "flexflight/aero/topology.hpp"
@@ -433,4 +434,73 @@ TEST(AeroSharpEdges, RigidStepSweptVolumesOfSplitFacesAreThoseOfTheGeneralPass) 
     std::printf("%s (split): rigid-step swept volumes against the general pass %.2e relative\n", name, worst);
     EXPECT_LT(worst, 2e-14) << name;
   }
+}
+
+TEST(AeroSharpEdges, DeformedSplitGridKeepsTheCopiesTogether) {
+  // The spring deformation (deformation.hpp) of a split grid, the body bending and twisting: the
+  // copies of a node (the one behind a knife edge has no wall face, so no Dirichlet data of its
+  // own) must go where their parent goes, else the split faces no longer close the cells; and
+  // the grid must deform as the unsplit one (the same springs, between the parents).
+  for (const char* name : kMeshes) {
+    const Mesh m0 = readGmsh(meshPath(name));
+    Mesh m = m0;
+    splitSharpEdges(m, {"body"}, 2 * kDeg);
+    auto bend = [](const Mesh& mesh, const MeshDeformation& def) {
+      std::vector<Vec3> d_wall(mesh.nNodes(), Vec3{0, 0, 0});
+      for (int k : def.wallNodes()) {
+        const Vec3& x = mesh.x[k];
+        d_wall[k] = {-0.05 * x[1] * x[0], 0.02 * x[0] * x[0] + 0.05 * (x[0] - 0.25), 0};
+      }
+      std::vector<double> x;
+      def.positions(d_wall, x);
+      return x;
+    };
+    for (Stiffening stiffening : {Stiffening::WallDistance, Stiffening::InverseVolume}) {
+      DeformationOptions opt;
+      opt.stiffening = stiffening;
+      const std::vector<double> x0 = bend(m0, MeshDeformation(m0, {"body"}, {"symmetry"}, opt));
+      const std::vector<double> x = bend(m, MeshDeformation(m, {"body"}, {"symmetry"}, opt));
+      double apart = 0, moved = 0, unsplit = 0;
+      for (int i = 0; i < m.nNodes(); ++i) {
+        const int p = m.node_parent[i];
+        for (int r = 0; r < 3; ++r) {
+          apart = std::max(apart, std::fabs(x[3 * i + r] - x[3 * p + r]));
+          unsplit = std::max(unsplit, std::fabs(x[3 * i + r] - x0[3 * p + r]));
+          moved = std::max(moved, std::fabs(x[3 * i + r] - m.x[i][r]));
+        }
+      }
+      DualOptions same;
+      same.renumber = false;
+      DualMesh d = buildDualMesh(m, same);
+      computeMetrics(m, x, d);
+      const double closure = test::closureError(d);
+      std::printf(
+          "%s (split, %s, deformed up to %.3f): copies apart by %.2e, from the unsplit grid's %.2e, closure "
+          "%.2e\n",
+          name, stiffeningName(stiffening), moved, apart, unsplit, closure);
+      EXPECT_GT(moved, 0.01) << name;
+      EXPECT_EQ(apart, 0.0) << name;
+      EXPECT_LT(unsplit, 1e-14 * moved) << name;
+      EXPECT_LT(closure, 1e-14) << name;
+    }
+  }
+  // The paper's Jacobi iteration on the same springs ties the copies too (the prisms: small).
+  Mesh m = readGmsh(meshPath("diamond_prisms.msh"));
+  splitSharpEdges(m, {"body"}, 2 * kDeg);
+  const MeshDeformation def(m, {"body"}, {"symmetry"});
+  std::vector<Vec3> d_wall(m.nNodes(), Vec3{0, 0, 0});
+  for (int k : def.wallNodes()) d_wall[k] = {0, 0.05 * m.x[k][0], 0};
+  int iterations = 0;
+  const std::vector<Vec3> dj = def.jacobiDisplacement(d_wall, 1e-13, 100000, &iterations);
+  const std::vector<Vec3> df = def.displacement(d_wall);
+  double apart = 0, diff = 0;
+  for (int i = 0; i < m.nNodes(); ++i)
+    for (int r = 0; r < 3; ++r) {
+      apart = std::max(apart, std::fabs(dj[i][r] - dj[m.node_parent[i]][r]));
+      diff = std::max(diff, std::fabs(dj[i][r] - df[i][r]));
+    }
+  std::printf("diamond_prisms.msh (split): Jacobi (%d sweeps) copies apart by %.2e, from the factored solve %.2e\n",
+              iterations, apart, diff);
+  EXPECT_EQ(apart, 0.0);
+  EXPECT_LT(diff, 1e-9);
 }

@@ -46,7 +46,9 @@ struct DeformationOptions {
 /// symmetry planes, a wind-tunnel wall) keep their normal coordinate and move freely in the
 /// plane; nodes of any other marker (far field, fixed walls) stay in place. A node on several
 /// markers: moving wins over fixed wins over sliding (a wing root on the symmetry plane takes
-/// the wing's displacement; a node where the symmetry plane meets the far field is fixed).
+/// the wing's displacement; a node where the symmetry plane meets the far field is fixed). The
+/// copies of a node split at a sharp edge (Mesh::node_parent) move as one node, with the
+/// strongest role of any of them.
 class MeshDeformation {
  public:
   /// Builds and factors the stiffness. Throws ConfigurationError for an unknown marker, a
@@ -76,7 +78,8 @@ class MeshDeformation {
   std::vector<Vec3> jacobiDisplacement(const std::vector<Vec3>& d_wall, double tol, int max_iter,
                                        int* iterations = nullptr) const;
 
-  /// Edge springs (i < j) and their stiffness k_ij, for inspection and tests.
+  /// Edge springs (i < j; between parents on a split mesh) and their stiffness k_ij, for
+  /// inspection and tests.
   const std::vector<int>& edgeI() const { return ei_; }
   const std::vector<int>& edgeJ() const { return ej_; }
   const std::vector<double>& stiffness() const { return k_; }
@@ -87,6 +90,7 @@ class MeshDeformation {
   struct Factor;
   const Mesh* mesh_;
   std::vector<int> wall_nodes_;
+  std::vector<int> parent_;  ///< Mesh::node_parent (identity if unsplit): copies move as one node
   std::vector<int> ei_, ej_;
   std::vector<double> k_;
   /// Per node and component: 0 free, 1 moving wall (given), 2 fixed (zero).
