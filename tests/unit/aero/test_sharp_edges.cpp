@@ -295,7 +295,7 @@ Mesh splitMesh(const char* name, double angle = 2 * kDeg) {
 }
 
 // A smooth deformation of the diamond's meshes at time t (every node moves, the copies of a node
-// with it): up to a few tenths of a per cent of strain, so the thin cells at the edges stay valid.
+// with it): strains of up to 2 % (dual volumes change by about 1 %), so the thin cells at the edges stay valid.
 std::vector<double> deformed(const std::vector<double>& x0, double t) {
   std::vector<double> x(x0.size());
   for (std::size_t i = 0; i < x0.size(); i += 3) {
