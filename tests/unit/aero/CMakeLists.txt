@@ -64,6 +64,7 @@ aero_mesh(diamond_slab ${slab_geo} -setnumber hb 0.025 -setnumber hf 0.1 BINARY)
 aero_mesh(diamond_slab_edges ${slab_geo} -setnumber hb 0.025 -setnumber hf 0.1 -setnumber edges 1 BINARY)
 # The drag study's uniform sequence (bench/aero/run_drag_study.sh sizes 12k 25k [50k above] 100k
 # 200k, 998 to 8,285 nodes) and the 50k one with the far field twice as far.
+aero_mesh(diamond_slab_6k ${slab_geo} -setnumber hb 0.05 -setnumber hf 0.2 BINARY)
 aero_mesh(diamond_slab_12k ${slab_geo} -setnumber hb 0.0397 -setnumber hf 0.159 BINARY)
 aero_mesh(diamond_slab_25k ${slab_geo} -setnumber hb 0.0315 -setnumber hf 0.126 BINARY)
 aero_mesh(diamond_slab_100k ${slab_geo} -setnumber hb 0.0198 -setnumber hf 0.079 BINARY)

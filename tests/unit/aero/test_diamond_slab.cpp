@@ -210,18 +210,20 @@ TEST(AeroDiamondSlab, SplitSharpEdgesRemoveMostOfTheEdgeError) {
   // ridge and trailing edge split (splitSharpEdges at 2 degrees; the faces meet at 4.58): one
   // state per face and one in front of / behind the knife edges (docs/aero.md, "Drag at sharp
   // edges"). Nodal and reconstructed wall pressure, % from shock-expansion theory.
-  const char* meshes[] = {"diamond_slab_12k.msh", "diamond_slab_25k.msh", "diamond_slab.msh", "diamond_slab_100k.msh",
-                          "diamond_slab_200k.msh"};
-  const double nodal[] = {-0.547, -0.336, -0.289, -0.247, -0.226};      // % (docs/aero.md)
-  const double reconstructed[] = {0.093, 0.093, 0.068, 0.034, -0.043};  // %
-  const double strip[] = {-1.028, -1.018, -1.017, -0.809, -0.589};      // %
-  for (int m = 0; m < 5; ++m) {
+  // The 6k mesh (619 control volumes) is the drag study's cheapest within 0.5 % (docs/benchmarks.md).
+  const char* meshes[] = {"diamond_slab_6k.msh", "diamond_slab_12k.msh",  "diamond_slab_25k.msh",
+                          "diamond_slab.msh",    "diamond_slab_100k.msh", "diamond_slab_200k.msh"};
+  const double nodal[] = {-1.220, -0.547, -0.336, -0.289, -0.247, -0.226};      // % (docs/aero.md)
+  const double reconstructed[] = {-0.104, 0.093, 0.093, 0.068, 0.034, -0.043};  // %
+  const double strip[] = {0, -1.028, -1.018, -1.017, -0.809, -0.589};           // % (6k: not asserted)
+  for (int m = 0; m < 6; ++m) {
     const SlabRun r = slabRun(meshes[m], {}, 2 * M_PI / 180);
     EXPECT_NEAR(100 * r.nodal, nodal[m], 0.02) << meshes[m];
     EXPECT_NEAR(100 * r.reconstructed, reconstructed[m], 0.02) << meshes[m];
     // The leading edge's wall copies still stand for a control volume reaching up to the face's
     // normal, across the shock (p 1.02-1.08 against p2 1.136): the strip x < 0.02 keeps most of
     // its error, and the split gains at the ridge and the trailing edge.
+    if (m == 0) continue;
     EXPECT_NEAR(100 * r.strip, strip[m], 0.03) << meshes[m];
     EXPECT_GT(r.p_le_min, 1.015) << meshes[m];
     EXPECT_LT(r.p_le_max, 1.09) << meshes[m];
