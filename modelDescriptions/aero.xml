@@ -227,263 +227,267 @@
     <ScalarVariable name="numerics.threads" valueReference="66" causality="parameter" variability="fixed" description="threads of the flow solver (results do not depend on it)">
       <Integer min="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output.directory" valueReference="67" causality="parameter" variability="fixed" description="directory for VTU snapshots and the surface-pressure CSV (empty: none)">
+    <ScalarVariable name="numerics.sharp_edge_angle" valueReference="67" causality="parameter" variability="fixed" description="euler: wall nodes where the wall turns by more than this angle (between adjacent faces; [0, pi)) are split, one control volume per side of the edge and one behind a knife edge, moving with the node (docs/aero.md, 'Drag at sharp edges'); 0: off">
+      <Real unit="rad" displayUnit="deg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="numerics.wall_pressure" valueReference="68" causality="parameter" variability="fixed" description="euler: pressure of the slip-wall flux and of the loads on each dual-face share: nodal (the node's) or reconstructed (the second-order reconstruction to the share)">
+      <String start="nodal"/>
+    </ScalarVariable>
+    <ScalarVariable name="output.directory" valueReference="69" causality="parameter" variability="fixed" description="directory for VTU snapshots and the surface-pressure CSV (empty: none)">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="output.interval" valueReference="68" causality="parameter" variability="fixed" description="write every this many steps (0: only at initialization)">
+    <ScalarVariable name="output.interval" valueReference="70" causality="parameter" variability="fixed" description="write every this many steps (0: only at initialization)">
       <Integer min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="restart_file" valueReference="69" causality="parameter" variability="fixed" description="euler: flow state written by an earlier run (empty: converge the steady flow at initialization)">
+    <ScalarVariable name="restart_file" valueReference="71" causality="parameter" variability="fixed" description="euler: flow state written by an earlier run (empty: converge the steady flow at initialization)">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="x" valueReference="70" causality="input" variability="continuous" description="position of O_b in G, x (z down)">
+    <ScalarVariable name="x" valueReference="72" causality="input" variability="continuous" description="position of O_b in G, x (z down)">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y" valueReference="71" causality="input" variability="continuous" description="position of O_b in G, y (z down)">
+    <ScalarVariable name="y" valueReference="73" causality="input" variability="continuous" description="position of O_b in G, y (z down)">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="z" valueReference="72" causality="input" variability="continuous" description="position of O_b in G, z (z down)">
+    <ScalarVariable name="z" valueReference="74" causality="input" variability="continuous" description="position of O_b in G, z (z down)">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="73" causality="input" variability="continuous" description="roll angle (Euler 3-2-1)">
+    <ScalarVariable name="phi" valueReference="75" causality="input" variability="continuous" description="roll angle (Euler 3-2-1)">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta" valueReference="74" causality="input" variability="continuous" description="pitch angle (Euler 3-2-1)">
+    <ScalarVariable name="theta" valueReference="76" causality="input" variability="continuous" description="pitch angle (Euler 3-2-1)">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="75" causality="input" variability="continuous" description="yaw angle (Euler 3-2-1)">
+    <ScalarVariable name="psi" valueReference="77" causality="input" variability="continuous" description="yaw angle (Euler 3-2-1)">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="u" valueReference="76" causality="input" variability="continuous" description="body velocity of O_b, x">
+    <ScalarVariable name="u" valueReference="78" causality="input" variability="continuous" description="body velocity of O_b, x">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="v" valueReference="77" causality="input" variability="continuous" description="body velocity of O_b, y">
+    <ScalarVariable name="v" valueReference="79" causality="input" variability="continuous" description="body velocity of O_b, y">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="w" valueReference="78" causality="input" variability="continuous" description="body velocity of O_b, z">
+    <ScalarVariable name="w" valueReference="80" causality="input" variability="continuous" description="body velocity of O_b, z">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="p" valueReference="79" causality="input" variability="continuous" description="body angular velocity, x">
+    <ScalarVariable name="p" valueReference="81" causality="input" variability="continuous" description="body angular velocity, x">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="q" valueReference="80" causality="input" variability="continuous" description="body angular velocity, y">
+    <ScalarVariable name="q" valueReference="82" causality="input" variability="continuous" description="body angular velocity, y">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="81" causality="input" variability="continuous" description="body angular velocity, z">
+    <ScalarVariable name="r" valueReference="83" causality="input" variability="continuous" description="body angular velocity, z">
       <Real unit="rad/s" displayUnit="deg/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[1]" valueReference="82" causality="input" variability="continuous" description="modal coordinate 1 (structure FMU)">
+    <ScalarVariable name="eta[1]" valueReference="84" causality="input" variability="continuous" description="modal coordinate 1 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[2]" valueReference="83" causality="input" variability="continuous" description="modal coordinate 2 (structure FMU)">
+    <ScalarVariable name="eta[2]" valueReference="85" causality="input" variability="continuous" description="modal coordinate 2 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[3]" valueReference="84" causality="input" variability="continuous" description="modal coordinate 3 (structure FMU)">
+    <ScalarVariable name="eta[3]" valueReference="86" causality="input" variability="continuous" description="modal coordinate 3 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[4]" valueReference="85" causality="input" variability="continuous" description="modal coordinate 4 (structure FMU)">
+    <ScalarVariable name="eta[4]" valueReference="87" causality="input" variability="continuous" description="modal coordinate 4 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[5]" valueReference="86" causality="input" variability="continuous" description="modal coordinate 5 (structure FMU)">
+    <ScalarVariable name="eta[5]" valueReference="88" causality="input" variability="continuous" description="modal coordinate 5 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[6]" valueReference="87" causality="input" variability="continuous" description="modal coordinate 6 (structure FMU)">
+    <ScalarVariable name="eta[6]" valueReference="89" causality="input" variability="continuous" description="modal coordinate 6 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[7]" valueReference="88" causality="input" variability="continuous" description="modal coordinate 7 (structure FMU)">
+    <ScalarVariable name="eta[7]" valueReference="90" causality="input" variability="continuous" description="modal coordinate 7 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[8]" valueReference="89" causality="input" variability="continuous" description="modal coordinate 8 (structure FMU)">
+    <ScalarVariable name="eta[8]" valueReference="91" causality="input" variability="continuous" description="modal coordinate 8 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[9]" valueReference="90" causality="input" variability="continuous" description="modal coordinate 9 (structure FMU)">
+    <ScalarVariable name="eta[9]" valueReference="92" causality="input" variability="continuous" description="modal coordinate 9 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[10]" valueReference="91" causality="input" variability="continuous" description="modal coordinate 10 (structure FMU)">
+    <ScalarVariable name="eta[10]" valueReference="93" causality="input" variability="continuous" description="modal coordinate 10 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[11]" valueReference="92" causality="input" variability="continuous" description="modal coordinate 11 (structure FMU)">
+    <ScalarVariable name="eta[11]" valueReference="94" causality="input" variability="continuous" description="modal coordinate 11 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[12]" valueReference="93" causality="input" variability="continuous" description="modal coordinate 12 (structure FMU)">
+    <ScalarVariable name="eta[12]" valueReference="95" causality="input" variability="continuous" description="modal coordinate 12 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[13]" valueReference="94" causality="input" variability="continuous" description="modal coordinate 13 (structure FMU)">
+    <ScalarVariable name="eta[13]" valueReference="96" causality="input" variability="continuous" description="modal coordinate 13 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[14]" valueReference="95" causality="input" variability="continuous" description="modal coordinate 14 (structure FMU)">
+    <ScalarVariable name="eta[14]" valueReference="97" causality="input" variability="continuous" description="modal coordinate 14 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[15]" valueReference="96" causality="input" variability="continuous" description="modal coordinate 15 (structure FMU)">
+    <ScalarVariable name="eta[15]" valueReference="98" causality="input" variability="continuous" description="modal coordinate 15 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta[16]" valueReference="97" causality="input" variability="continuous" description="modal coordinate 16 (structure FMU)">
+    <ScalarVariable name="eta[16]" valueReference="99" causality="input" variability="continuous" description="modal coordinate 16 (structure FMU)">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[1]" valueReference="98" causality="input" variability="continuous" description="modal velocity 1 (structure FMU)">
+    <ScalarVariable name="eta_dot[1]" valueReference="100" causality="input" variability="continuous" description="modal velocity 1 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[2]" valueReference="99" causality="input" variability="continuous" description="modal velocity 2 (structure FMU)">
+    <ScalarVariable name="eta_dot[2]" valueReference="101" causality="input" variability="continuous" description="modal velocity 2 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[3]" valueReference="100" causality="input" variability="continuous" description="modal velocity 3 (structure FMU)">
+    <ScalarVariable name="eta_dot[3]" valueReference="102" causality="input" variability="continuous" description="modal velocity 3 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[4]" valueReference="101" causality="input" variability="continuous" description="modal velocity 4 (structure FMU)">
+    <ScalarVariable name="eta_dot[4]" valueReference="103" causality="input" variability="continuous" description="modal velocity 4 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[5]" valueReference="102" causality="input" variability="continuous" description="modal velocity 5 (structure FMU)">
+    <ScalarVariable name="eta_dot[5]" valueReference="104" causality="input" variability="continuous" description="modal velocity 5 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[6]" valueReference="103" causality="input" variability="continuous" description="modal velocity 6 (structure FMU)">
+    <ScalarVariable name="eta_dot[6]" valueReference="105" causality="input" variability="continuous" description="modal velocity 6 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[7]" valueReference="104" causality="input" variability="continuous" description="modal velocity 7 (structure FMU)">
+    <ScalarVariable name="eta_dot[7]" valueReference="106" causality="input" variability="continuous" description="modal velocity 7 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[8]" valueReference="105" causality="input" variability="continuous" description="modal velocity 8 (structure FMU)">
+    <ScalarVariable name="eta_dot[8]" valueReference="107" causality="input" variability="continuous" description="modal velocity 8 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[9]" valueReference="106" causality="input" variability="continuous" description="modal velocity 9 (structure FMU)">
+    <ScalarVariable name="eta_dot[9]" valueReference="108" causality="input" variability="continuous" description="modal velocity 9 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[10]" valueReference="107" causality="input" variability="continuous" description="modal velocity 10 (structure FMU)">
+    <ScalarVariable name="eta_dot[10]" valueReference="109" causality="input" variability="continuous" description="modal velocity 10 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[11]" valueReference="108" causality="input" variability="continuous" description="modal velocity 11 (structure FMU)">
+    <ScalarVariable name="eta_dot[11]" valueReference="110" causality="input" variability="continuous" description="modal velocity 11 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[12]" valueReference="109" causality="input" variability="continuous" description="modal velocity 12 (structure FMU)">
+    <ScalarVariable name="eta_dot[12]" valueReference="111" causality="input" variability="continuous" description="modal velocity 12 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[13]" valueReference="110" causality="input" variability="continuous" description="modal velocity 13 (structure FMU)">
+    <ScalarVariable name="eta_dot[13]" valueReference="112" causality="input" variability="continuous" description="modal velocity 13 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[14]" valueReference="111" causality="input" variability="continuous" description="modal velocity 14 (structure FMU)">
+    <ScalarVariable name="eta_dot[14]" valueReference="113" causality="input" variability="continuous" description="modal velocity 14 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[15]" valueReference="112" causality="input" variability="continuous" description="modal velocity 15 (structure FMU)">
+    <ScalarVariable name="eta_dot[15]" valueReference="114" causality="input" variability="continuous" description="modal velocity 15 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta_dot[16]" valueReference="113" causality="input" variability="continuous" description="modal velocity 16 (structure FMU)">
+    <ScalarVariable name="eta_dot[16]" valueReference="115" causality="input" variability="continuous" description="modal velocity 16 (structure FMU)">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta[1]" valueReference="114" causality="input" variability="continuous" description="deflection of control surface 1 about its hinge axis">
+    <ScalarVariable name="delta[1]" valueReference="116" causality="input" variability="continuous" description="deflection of control surface 1 about its hinge axis">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta[2]" valueReference="115" causality="input" variability="continuous" description="deflection of control surface 2 about its hinge axis">
+    <ScalarVariable name="delta[2]" valueReference="117" causality="input" variability="continuous" description="deflection of control surface 2 about its hinge axis">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta[3]" valueReference="116" causality="input" variability="continuous" description="deflection of control surface 3 about its hinge axis">
+    <ScalarVariable name="delta[3]" valueReference="118" causality="input" variability="continuous" description="deflection of control surface 3 about its hinge axis">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="delta[4]" valueReference="117" causality="input" variability="continuous" description="deflection of control surface 4 about its hinge axis">
+    <ScalarVariable name="delta[4]" valueReference="119" causality="input" variability="continuous" description="deflection of control surface 4 about its hinge axis">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_aero.x" valueReference="118" causality="output" variability="continuous" description="aerodynamic force on the vehicle, body axes, x">
+    <ScalarVariable name="F_aero.x" valueReference="120" causality="output" variability="continuous" description="aerodynamic force on the vehicle, body axes, x">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_aero.y" valueReference="119" causality="output" variability="continuous" description="aerodynamic force on the vehicle, body axes, y">
+    <ScalarVariable name="F_aero.y" valueReference="121" causality="output" variability="continuous" description="aerodynamic force on the vehicle, body axes, y">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_aero.z" valueReference="120" causality="output" variability="continuous" description="aerodynamic force on the vehicle, body axes, z">
+    <ScalarVariable name="F_aero.z" valueReference="122" causality="output" variability="continuous" description="aerodynamic force on the vehicle, body axes, z">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="M_aero.x" valueReference="121" causality="output" variability="continuous" description="aerodynamic moment about O_b, body axes, x">
+    <ScalarVariable name="M_aero.x" valueReference="123" causality="output" variability="continuous" description="aerodynamic moment about O_b, body axes, x">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="M_aero.y" valueReference="122" causality="output" variability="continuous" description="aerodynamic moment about O_b, body axes, y">
+    <ScalarVariable name="M_aero.y" valueReference="124" causality="output" variability="continuous" description="aerodynamic moment about O_b, body axes, y">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="M_aero.z" valueReference="123" causality="output" variability="continuous" description="aerodynamic moment about O_b, body axes, z">
+    <ScalarVariable name="M_aero.z" valueReference="125" causality="output" variability="continuous" description="aerodynamic moment about O_b, body axes, z">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="C_L" valueReference="124" causality="output" variability="continuous" description="lift coefficient (normal to the stream in the x-z plane of the stream axes)">
+    <ScalarVariable name="C_L" valueReference="126" causality="output" variability="continuous" description="lift coefficient (normal to the stream in the x-z plane of the stream axes)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="C_D" valueReference="125" causality="output" variability="continuous" description="drag coefficient (along the stream)">
+    <ScalarVariable name="C_D" valueReference="127" causality="output" variability="continuous" description="drag coefficient (along the stream)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="C_Y" valueReference="126" causality="output" variability="continuous" description="side-force coefficient (body y)">
+    <ScalarVariable name="C_Y" valueReference="128" causality="output" variability="continuous" description="side-force coefficient (body y)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="C_l" valueReference="127" causality="output" variability="continuous" description="rolling-moment coefficient about ref_point (body x, b_ref)">
+    <ScalarVariable name="C_l" valueReference="129" causality="output" variability="continuous" description="rolling-moment coefficient about ref_point (body x, b_ref)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="C_m" valueReference="128" causality="output" variability="continuous" description="pitching-moment coefficient about ref_point (body y, c_ref)">
+    <ScalarVariable name="C_m" valueReference="130" causality="output" variability="continuous" description="pitching-moment coefficient about ref_point (body y, c_ref)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="C_n" valueReference="129" causality="output" variability="continuous" description="yawing-moment coefficient about ref_point (body z, b_ref)">
+    <ScalarVariable name="C_n" valueReference="131" causality="output" variability="continuous" description="yawing-moment coefficient about ref_point (body z, b_ref)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[1]" valueReference="130" causality="output" variability="continuous" description="generalized aerodynamic force of mode 1">
+    <ScalarVariable name="Q[1]" valueReference="132" causality="output" variability="continuous" description="generalized aerodynamic force of mode 1">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[2]" valueReference="131" causality="output" variability="continuous" description="generalized aerodynamic force of mode 2">
+    <ScalarVariable name="Q[2]" valueReference="133" causality="output" variability="continuous" description="generalized aerodynamic force of mode 2">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[3]" valueReference="132" causality="output" variability="continuous" description="generalized aerodynamic force of mode 3">
+    <ScalarVariable name="Q[3]" valueReference="134" causality="output" variability="continuous" description="generalized aerodynamic force of mode 3">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[4]" valueReference="133" causality="output" variability="continuous" description="generalized aerodynamic force of mode 4">
+    <ScalarVariable name="Q[4]" valueReference="135" causality="output" variability="continuous" description="generalized aerodynamic force of mode 4">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[5]" valueReference="134" causality="output" variability="continuous" description="generalized aerodynamic force of mode 5">
+    <ScalarVariable name="Q[5]" valueReference="136" causality="output" variability="continuous" description="generalized aerodynamic force of mode 5">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[6]" valueReference="135" causality="output" variability="continuous" description="generalized aerodynamic force of mode 6">
+    <ScalarVariable name="Q[6]" valueReference="137" causality="output" variability="continuous" description="generalized aerodynamic force of mode 6">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[7]" valueReference="136" causality="output" variability="continuous" description="generalized aerodynamic force of mode 7">
+    <ScalarVariable name="Q[7]" valueReference="138" causality="output" variability="continuous" description="generalized aerodynamic force of mode 7">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[8]" valueReference="137" causality="output" variability="continuous" description="generalized aerodynamic force of mode 8">
+    <ScalarVariable name="Q[8]" valueReference="139" causality="output" variability="continuous" description="generalized aerodynamic force of mode 8">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[9]" valueReference="138" causality="output" variability="continuous" description="generalized aerodynamic force of mode 9">
+    <ScalarVariable name="Q[9]" valueReference="140" causality="output" variability="continuous" description="generalized aerodynamic force of mode 9">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[10]" valueReference="139" causality="output" variability="continuous" description="generalized aerodynamic force of mode 10">
+    <ScalarVariable name="Q[10]" valueReference="141" causality="output" variability="continuous" description="generalized aerodynamic force of mode 10">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[11]" valueReference="140" causality="output" variability="continuous" description="generalized aerodynamic force of mode 11">
+    <ScalarVariable name="Q[11]" valueReference="142" causality="output" variability="continuous" description="generalized aerodynamic force of mode 11">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[12]" valueReference="141" causality="output" variability="continuous" description="generalized aerodynamic force of mode 12">
+    <ScalarVariable name="Q[12]" valueReference="143" causality="output" variability="continuous" description="generalized aerodynamic force of mode 12">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[13]" valueReference="142" causality="output" variability="continuous" description="generalized aerodynamic force of mode 13">
+    <ScalarVariable name="Q[13]" valueReference="144" causality="output" variability="continuous" description="generalized aerodynamic force of mode 13">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[14]" valueReference="143" causality="output" variability="continuous" description="generalized aerodynamic force of mode 14">
+    <ScalarVariable name="Q[14]" valueReference="145" causality="output" variability="continuous" description="generalized aerodynamic force of mode 14">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[15]" valueReference="144" causality="output" variability="continuous" description="generalized aerodynamic force of mode 15">
+    <ScalarVariable name="Q[15]" valueReference="146" causality="output" variability="continuous" description="generalized aerodynamic force of mode 15">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Q[16]" valueReference="145" causality="output" variability="continuous" description="generalized aerodynamic force of mode 16">
+    <ScalarVariable name="Q[16]" valueReference="147" causality="output" variability="continuous" description="generalized aerodynamic force of mode 16">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="Mach" valueReference="146" causality="output" variability="continuous" description="Mach number of the air relative to O_b">
+    <ScalarVariable name="Mach" valueReference="148" causality="output" variability="continuous" description="Mach number of the air relative to O_b">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="q_dyn" valueReference="147" causality="output" variability="continuous" description="dynamic pressure of the air relative to O_b">
+    <ScalarVariable name="q_dyn" valueReference="149" causality="output" variability="continuous" description="dynamic pressure of the air relative to O_b">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="inner_iterations" valueReference="148" causality="output" variability="discrete" description="inner iterations of the last step (0 for piston)">
+    <ScalarVariable name="inner_iterations" valueReference="150" causality="output" variability="discrete" description="inner iterations of the last step (0 for piston)">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="residual_drop" valueReference="149" causality="output" variability="continuous" description="decades the residual fell in the last step's inner iterations (0 for piston)">
+    <ScalarVariable name="residual_drop" valueReference="151" causality="output" variability="continuous" description="decades the residual fell in the last step's inner iterations (0 for piston)">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="min_cell_quality" valueReference="150" causality="output" variability="continuous" description="euler: (180 deg - largest cell dihedral angle) of the deformed grid over that of the initial mesh (1: as the initial mesh, 0: a flat cell); 1 for piston">
+    <ScalarVariable name="min_cell_quality" valueReference="152" causality="output" variability="continuous" description="euler: (180 deg - largest cell dihedral angle) of the deformed grid over that of the initial mesh (1: as the initial mesh, 0: a flat cell); 1 for piston">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
@@ -515,10 +519,10 @@
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
@@ -550,6 +554,8 @@
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -71,6 +71,8 @@ class AeroFmu final : public ff::Model {
     bind(vr::numerics_steady_residual_drop, &euler_.steady_residual_drop);
     bind(vr::numerics_linear_solver, &euler_.linear_solver);
     bind(vr::numerics_threads, &euler_.threads);
+    bind(vr::numerics_sharp_edge_angle, &euler_.sharp_edge_angle);
+    bind(vr::numerics_wall_pressure, &euler_.wall_pressure);
     bind(vr::output_directory, &outputDirectory_);
     bind(vr::output_interval, &outputInterval_);
     bind(vr::restart_file, &restartFile_);
@@ -110,7 +112,7 @@ class AeroFmu final : public ff::Model {
     publish(model_->initialize(t0, inputsAt(t0)));
     initializedKey_ = key;
     tNow_ = t0;
-    logWarnings();
+    logMessages();
     const ae::Air& a = model_->air();
     logInfo("aero: model " + modelName_ + ", " + std::to_string(model_->wall().nNodes()) + " wall nodes, " +
             std::to_string(model_->wall().nFaces()) + " faces, " + std::to_string(model_->wall().nModes()) +
@@ -121,7 +123,7 @@ class AeroFmu final : public ff::Model {
   void step(double t, double h) override {
     publish(model_->step(t, h, inputsAt(t + h)));
     tNow_ = t + h;
-    logWarnings();
+    logMessages();
   }
 
   void updateOutputs() override {
@@ -201,9 +203,9 @@ class AeroFmu final : public ff::Model {
   // Parameters and initial inputs as bytes: initialize() rebuilds only when they change.
   std::vector<std::uint8_t> configurationKey() const {
     ff::StateWriter w;
-    for (const std::string* s :
-         {&modelName_, &meshFile_, &wallMarkers_, &farfieldMarkers_, &symmetryMarkers_, &modalFile_, &transfer_, &axes_,
-          &velocitySource_, &euler_.flux, &euler_.linear_solver, &outputDirectory_, &restartFile_})
+    for (const std::string* s : {&modelName_, &meshFile_, &wallMarkers_, &farfieldMarkers_, &symmetryMarkers_,
+                                 &modalFile_, &transfer_, &axes_, &velocitySource_, &euler_.flux, &euler_.linear_solver,
+                                 &euler_.wall_pressure, &outputDirectory_, &restartFile_})
       w.put(*s);
     for (const ae::ControlSpec& c : controls_) {
       w.put(c.marker);
@@ -218,6 +220,7 @@ class AeroFmu final : public ff::Model {
     w.put(euler_.order), w.put(euler_.cfl), w.put(euler_.cfl_inner), w.put(euler_.max_inner),
         w.put(euler_.residual_drop);
     w.put(euler_.steady_iterations), w.put(euler_.steady_residual_drop), w.put(euler_.threads), w.put(outputInterval_);
+    w.put(euler_.sharp_edge_angle);
     w.put(motion_), w.put(eta_), w.put(etaDot_), w.put(delta_);
     return w.bytes();
   }
@@ -256,7 +259,8 @@ class AeroFmu final : public ff::Model {
     minCellQuality_ = o.min_cell_quality;
   }
 
-  void logWarnings() {
+  void logMessages() {
+    for (const std::string& n : model_->takeNotes()) logInfo("aero: " + n);
     for (const std::string& w : model_->takeWarnings()) logWarning("aero: " + w);
   }
 

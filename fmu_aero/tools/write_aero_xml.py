@@ -101,6 +101,12 @@ par("numerics.linear_solver", "lusgs", None, "implicit pseudo-time solver: lusgs
     "at a flutter time step, docs/aero.md)", typ="String")
 par("numerics.threads", "1", None, "threads of the flow solver (results do not depend on it)", typ="Integer",
     extra='min="1"')
+par("numerics.sharp_edge_angle", "0", "rad", "euler: wall nodes where the wall turns by more than this angle "
+    "(between adjacent faces; [0, pi)) are split, one control volume per side of the edge and one behind a knife "
+    "edge, moving with the node (docs/aero.md, 'Drag at sharp edges'); 0: off", extra='min="0"')
+par("numerics.wall_pressure", "nodal", None, "euler: pressure of the slip-wall flux and of the loads on each "
+    "dual-face share: nodal (the node's) or reconstructed (the second-order reconstruction to the share)",
+    typ="String")
 par("output.directory", "", None, "directory for VTU snapshots and the surface-pressure CSV (empty: none)",
     typ="String")
 par("output.interval", "0", None, "write every this many steps (0: only at initialization)", typ="Integer",

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "flexflight/aero/output.hpp"
+#include "flexflight/aero/sharp_edges.hpp"
 #include "flexflight/byte_stream.hpp"
 #include "flexflight/errors.hpp"
 
@@ -65,6 +66,14 @@ EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullpt
   } catch (const std::exception& x) {
     throw ConfigurationError(std::string("parameter 'numerics.flux': ") + x.what());
   }
+  try {
+    wallPressureFromName(e.wall_pressure);
+  } catch (const ConfigurationError& x) {
+    throw ConfigurationError(std::string("parameter 'numerics.wall_pressure': ") + x.what());
+  }
+  if (!(e.sharp_edge_angle >= 0 && e.sharp_edge_angle < M_PI))
+    throw ConfigurationError("parameter 'numerics.sharp_edge_angle' = " + std::to_string(e.sharp_edge_angle) +
+                             " rad must be in [0, pi) (0: no splitting)");
   // Every marker of the mesh needs a boundary condition; every named marker must exist.
   wall_markers_ = cfg.wall.markers;
   for (const ControlSpec& c : cfg.wall.controls)
@@ -91,6 +100,17 @@ EulerModel::EulerModel(const AeroConfig& cfg, Mesh mesh) : AeroModel(cfg, nullpt
                      : kind[m] == 1 ? BoundaryKind::FarField
                                     : BoundaryKind::Symmetry);
   }
+  // Sharp edges split before anything maps wall nodes: the Solver, the Wall (its transfer and
+  // control surfaces) and the MeshDeformation all see the copies, which move with their parent.
+  if (e.sharp_edge_angle > 0) {
+    const SharpEdgeSplit split = splitSharpEdges(mesh_, wall_markers_, e.sharp_edge_angle);
+    note("euler: sharp edges (wall faces turning by more than " + std::to_string(e.sharp_edge_angle * 180 / M_PI) +
+         " deg): " + std::to_string(split.nodes) + " nodes split into " + std::to_string(split.copies) +
+         " more control volumes (" + std::to_string(split.faces) + " split faces)");
+    if (split.refused > 0)
+      warn("euler: sharp edges: " + std::to_string(split.refused) +
+           " sharp nodes left whole; the first: " + split.why_refused);
+  }
 }
 
 SolverOptions EulerModel::solverOptions() const {
@@ -103,6 +123,7 @@ SolverOptions EulerModel::solverOptions() const {
   opt.threads = e.threads;
   opt.ref_length = cfg_.reference.c;
   opt.linear_solver = e.linear_solver == "implicit" ? LinearSolverKind::BlockImplicit : LinearSolverKind::LuSgs;
+  opt.wall_pressure = wallPressureFromName(e.wall_pressure);
   return opt;
 }
 
@@ -174,6 +195,7 @@ std::vector<Vec3> EulerModel::deformedGrid(const AeroInputs& in, double& quality
     const Eigen::Vector3d g = At * Eigen::Vector3d(d_body[i][0], d_body[i][1], d_body[i][2]);
     d[wall_->meshNode(i)] = {g(0), g(1), g(2)};
   }
+  // MeshDeformation gives the copies of nodes split at sharp edges their parent's displacement.
   std::vector<Vec3> x = deform_->positions(d);
   MeshQuality q;
   try {

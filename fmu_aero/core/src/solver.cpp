@@ -22,6 +22,16 @@ FreeStream FreeStream::fromMach(double Mach, double alpha, double beta, double p
   return f;
 }
 
+const char* wallPressureName(WallPressure w) {
+  return w == WallPressure::Nodal ? "nodal" : "reconstructed";
+}
+
+WallPressure wallPressureFromName(const std::string& name) {
+  for (WallPressure w : {WallPressure::Nodal, WallPressure::Reconstructed})
+    if (name == wallPressureName(w)) return w;
+  throw ConfigurationError("wall pressure '" + name + "' is unknown; use nodal or reconstructed");
+}
+
 namespace {
 void checkOptions(const SolverOptions& opt) {
   if (opt.order != 1 && opt.order != 2)

@@ -84,6 +84,13 @@ Wall::Wall(const Mesh& mesh, const WallSpec& spec) : frame_(geometryFrame(spec.o
     }
     face_ptr_.push_back(static_cast<int>(face_nodes_.size()));
   }
+  // Copies of a node split at a sharp edge (Mesh::node_parent) are one point of the surface:
+  // they take their parent's mode shapes and displacement, never a motion of their own.
+  if (!mesh.node_parent.empty())
+    for (int i = 0; i < static_cast<int>(mesh_node_.size()); ++i) {
+      const int p = wall_of_mesh_[mesh.node_parent[mesh_node_[i]]];
+      if (p >= 0 && p != i) copies_.push_back({i, p});
+    }
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (int node : mesh_node_) {
     const Eigen::Vector3d x = frame_.point(ev(mesh.x[node]));
@@ -166,6 +173,7 @@ void Wall::transferModes(const WallSpec& spec) {
     for (int i = 0; i < nNodes(); ++i)
       for (int c = 0; c < 3; ++c) phi_(3 * i + c, k) = W[i][c];
   }
+  for (const auto& [i, p] : copies_) phi_.middleRows<3>(3 * i) = phi_.middleRows<3>(3 * p);
 }
 
 SplineTransfer Wall::splineTransfer(const WallSpec& spec, const modal::ModalModel& mm,
@@ -205,6 +213,7 @@ std::vector<Vec3> Wall::displacement(const std::vector<double>& eta, const std::
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < m; ++k)
       for (int q = 0; q < 3; ++q) d[i][q] += phi_(3 * i + q, k) * eta[k];
+  for (const auto& [i, p] : copies_) d[i] = d[p];
   return d;
 }
 

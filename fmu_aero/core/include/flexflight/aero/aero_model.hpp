@@ -53,6 +53,10 @@ struct EulerOptions {
   std::string linear_solver = "lusgs";
   int threads = 1;
   std::string restart_file;  ///< flow state to start from instead of the steady solve
+  /// [rad] wall nodes where the wall's faces turn by more than this are split, one control
+  /// volume per side (splitSharpEdges, sharp_edges.hpp); 0: off. In [0, pi).
+  double sharp_edge_angle = 0;
+  std::string wall_pressure = "nodal";  ///< nodal | reconstructed (SolverOptions::wall_pressure)
 };
 
 /// Everything an aero model is built from (the FMU's parameters, files already resolved).
@@ -108,6 +112,8 @@ class AeroModel {
   virtual void loadState(const std::vector<std::uint8_t>& bytes) = 0;
   /// Warnings the model wants logged (taken once; e.g. piston theory below Mach 1.3).
   std::vector<std::string> takeWarnings() { return std::move(warnings_); }
+  /// Information the model wants logged (taken once; e.g. the nodes split at sharp edges).
+  std::vector<std::string> takeNotes() { return std::move(notes_); }
 
   const Wall& wall() const { return *wall_; }
   const Air& air() const { return air_; }
@@ -125,6 +131,7 @@ class AeroModel {
   /// F, M, coefficients and Q of nodal forces on the wall in this state.
   AeroOutputs summarize(const WallState& s, const std::vector<Vec3>& node_force, const AeroInputs& in) const;
   void warn(const std::string& w) { warnings_.push_back(w); }
+  void note(const std::string& n) { notes_.push_back(n); }
   /// Writes the surface-pressure CSV of this state into the output directory (if any).
   void writeSurfaceCsv(const std::string& name, const WallState& s, const std::vector<double>& node_p) const;
 
@@ -133,7 +140,7 @@ class AeroModel {
   Air air_;
 
  private:
-  std::vector<std::string> warnings_;
+  std::vector<std::string> warnings_, notes_;
 };
 
 /// Builds the model cfg.model names (ConfigurationError for an unknown name or bad input).

@@ -11,7 +11,9 @@
 // wall velocity the flow sees is the one of the positions: V_c, omega and eta_dot enter through
 // the position, attitude and eta they integrate to. The steady flow for the initial state (or a
 // restart file) at initialization. Loads are the solver's nodal pressure forces on the wall, in
-// body axes, summarized by wallLoads() exactly as the piston model's.
+// body axes, summarized by wallLoads() exactly as the piston model's. With
+// EulerOptions::sharp_edge_angle the mesh's sharp wall edges are split once, before anything maps
+// wall nodes (splitSharpEdges); the copies move with their node (Wall, MeshDeformation).
 #include <memory>
 
 #include "flexflight/aero/aero_model.hpp"

@@ -60,6 +60,9 @@ enum class LinearSolverKind {
 /// halves the drag error of the M 2 diamond airfoil there (docs/aero.md, "Drag at sharp edges").
 /// First-order runs have no gradients: there it is Nodal.
 enum class WallPressure { Nodal, Reconstructed };
+const char* wallPressureName(WallPressure w);
+/// "nodal" or "reconstructed"; throws ConfigurationError naming the choices.
+WallPressure wallPressureFromName(const std::string& name);
 
 struct SolverOptions {
   double gamma = 1.4;

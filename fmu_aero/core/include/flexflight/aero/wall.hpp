@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flexflight/aero/control_surface.hpp"
@@ -53,7 +54,9 @@ class Wall {
   int nNodes() const { return static_cast<int>(x0_.size()); }
   int nFaces() const { return static_cast<int>(face_ptr_.size()) - 1; }
   int nModes() const { return static_cast<int>(phi_.cols()); }
-  /// Mesh node of wall node i (the mesh given to the constructor).
+  /// Mesh node of wall node i (the mesh given to the constructor). The copies of a node split at
+  /// a sharp edge (splitSharpEdges) that have wall faces are wall nodes of their own, with their
+  /// parent's mode shapes and displacement, so that the loads on them add up as on one node.
   int meshNode(int i) const { return mesh_node_[i]; }
   /// Wall node of a mesh node, -1 if it is not on the wall.
   int wallNode(int mesh_node) const {
@@ -95,6 +98,7 @@ class Wall {
   std::vector<int> face_ptr_{0}, face_nodes_;
   Eigen::MatrixXd phi_;
   std::vector<std::optional<ControlSurface>> controls_;  ///< geometry frame; empty: unused slot
+  std::vector<std::pair<int, int>> copies_;              ///< (copy, parent) wall nodes of split sharp-edge nodes
   double extent_ = 0;
 };
 
