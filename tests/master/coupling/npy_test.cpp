@@ -454,7 +454,7 @@ TEST(ResultFile, FailedWriteLeavesTheRowsBeforeItIntact) {
     }
     const ResultTable t = readResultTable(file);
     ASSERT_GT(t.rows.size(), 10000u) << format;
-    EXPECT_LT(t.rows.size(), 60001u) << format;
+    EXPECT_LT(t.rows.size(), 60001u + 30000u * extra_mib) << format;  // the run's rows
     for (std::size_t k = 0; k < t.rows.size(); ++k)
       ASSERT_EQ(t.rows[k][0], toSeconds(static_cast<Ticks>(k) * 1'000'000))
           << format << ": row " << k << " out of sequence";
