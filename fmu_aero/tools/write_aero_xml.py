@@ -153,7 +153,7 @@ HEADER = [
     '<?xml version="1.0" encoding="UTF-8"?>',
     '<!-- FlexFlight aero FMU. Source of truth of the FMU\'s variables (the build generates the value-reference',
     '     table from it). Authored with fmu_aero/tools/write_aero_xml.py; frames and signs: docs/conventions.md. -->',
-    '<fmiModelDescription fmiVersion="2.0" modelName="aero" guid="{8d2e6b41-3f7a-4c59-9e0d-a7c1b5f24e68}"',
+    '<fmiModelDescription fmiVersion="2.0" modelName="aero" guid="{2dec4350-3145-4fbd-8f73-c6c9c1661b36}"',
     '  description="FlexFlight aerodynamics: third-order piston theory or finite-volume Euler CFD on the vehicle\'s '
     'wall, moving with the flight state and deforming with the structure\'s modes; loads in body axes about O_b '
     'and generalized forces"',
