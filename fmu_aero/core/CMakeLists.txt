@@ -4,6 +4,7 @@ add_library(flexflight_aero_core STATIC
   src/gmsh_reader.cpp
   src/mesh_check.cpp
   src/dual_mesh.cpp
+  src/dual_metrics.cpp
   src/sharp_edges.cpp
   src/geometry.cpp
   src/flux.cpp
