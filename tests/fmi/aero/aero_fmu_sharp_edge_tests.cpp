@@ -208,40 +208,11 @@ TEST(AeroFmuEuler, SharpEdgeStateRoundTripIsBitwise) {
     ASSERT_EQ(f.setReal(vr::eta_1, 0.004 * std::sin(0.3 * s)), fmi2OK);
     ASSERT_EQ(f.setReal(vr::delta_1, 0.5 * kDeg * s), fmi2OK);
   };
-  const double h = 2e-4;
-  Fmu a;
-  configure(a);
-  for (int s = 0; s < 2; ++s) {
-    drive(a, s + 1);
-    ASSERT_EQ(a.step(s * h, h), fmi2OK) << a.log.all();
-  }
-  fmi2FMUstate state = nullptr;
-  ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
-  std::vector<char> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
-  auto run = [&](Fmu& f) {
-    std::vector<std::vector<double>> out;
-    for (int s = 2; s < 4; ++s) {
-      drive(f, s + 1);
-      EXPECT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
-      out.push_back(f.outputs());
-    }
-    return out;
-  };
-  const auto first = run(a);
-  EXPECT_LT(first.back().back(), 1.0) << "min_cell_quality: the grid deforms";
-  ASSERT_EQ(fmi2SetFMUstate(a.c, state), fmi2OK);
-  EXPECT_EQ(run(a), first) << "restored in the same instance";
-  Fmu b;
-  configure(b);
-  fmi2FMUstate sb = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &sb), fmi2OK);
-  ASSERT_EQ(fmi2SetFMUstate(b.c, sb), fmi2OK) << b.log.all();
-  EXPECT_EQ(run(b), first) << "deserialized into another instance";
-  fmi2FreeFMUstate(a.c, &state);
-  fmi2FreeFMUstate(b.c, &sb);
+  std::vector<std::vector<double>> after;
+  fftest::expectStateRoundTripIsBitwise(
+      configure, [&](Fmu& f, int s) { drive(f, s + 1); }, 2e-4, 2, "sharp edges split", &after);
+  ASSERT_FALSE(after.empty());
+  EXPECT_LT(after.back().back(), 1.0) << "min_cell_quality: the grid deforms";
 }
 
 // Out-of-range angles and unknown wall-pressure names: fmi2Error naming parameter and value (a

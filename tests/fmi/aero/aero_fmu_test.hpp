@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,48 @@ inline std::string rigidModes(const std::string& name, double shift_y = 0.0) {
   std::vector<Eigen::Vector3d> nodes;
   for (int j = 0; j <= 10; ++j) nodes.emplace_back(0.15, 0.1 * j + shift_y, 0.0);
   return rigidModesFile(name, nodes);
+}
+
+/// The FMU state test of every model: `steps` steps driven by drive(f, s) (s = 0, 1, ...), the
+/// state saved and serialized, `steps` more; restoring it in the same instance and deserializing
+/// it into a fresh instance set up by `configure` must repeat those outputs bitwise. `after`
+/// receives the outputs of the steps after the save.
+inline void expectStateRoundTripIsBitwise(const std::function<void(Fmu&)>& configure,
+                                          const std::function<void(Fmu&, int)>& drive, double h, int steps,
+                                          const std::string& what, std::vector<std::vector<double>>* after = nullptr) {
+  Fmu a;
+  configure(a);
+  for (int s = 0; s < steps; ++s) {
+    drive(a, s);
+    ASSERT_EQ(a.step(s * h, h), fmi2OK) << what << "\n" << a.log.all();
+  }
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
+  std::vector<char> bytes(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
+  auto run = [&](Fmu& f) {
+    std::vector<std::vector<double>> out;
+    for (int s = steps; s < 2 * steps; ++s) {
+      drive(f, s);
+      EXPECT_EQ(f.step(s * h, h), fmi2OK) << what << "\n" << f.log.all();
+      out.push_back(f.outputs());
+    }
+    return out;
+  };
+  const auto first = run(a);
+  ASSERT_EQ(fmi2SetFMUstate(a.c, state), fmi2OK);
+  EXPECT_EQ(run(a), first) << what << ": restore in the same instance";
+  Fmu b;
+  configure(b);
+  fmi2FMUstate sb = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &sb), fmi2OK);
+  ASSERT_EQ(fmi2SetFMUstate(b.c, sb), fmi2OK) << b.log.all();
+  EXPECT_EQ(run(b), first) << what << ": deserialized into another instance";
+  fmi2FreeFMUstate(a.c, &state);
+  fmi2FreeFMUstate(b.c, &sb);
+  if (after) *after = first;
 }
 
 }  // namespace fftest

@@ -84,11 +84,12 @@ TEST(AeroFmu, RigidModesGiveTheForceAndMoment) {
 
 TEST(AeroFmu, StateRoundTripIsBitwise) {
   for (const char* model : {"piston", "euler"}) {
-    Fmu a;
-    ASSERT_EQ(a.enter(), fmi2OK);
-    ASSERT_EQ(a.setString(vr::model, model), fmi2OK);
-    ASSERT_EQ(a.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
-    ASSERT_EQ(a.exit(), fmi2OK) << a.log.all();
+    auto configure = [&](Fmu& f) {
+      ASSERT_EQ(f.enter(), fmi2OK);
+      ASSERT_EQ(f.setString(vr::model, model), fmi2OK);
+      ASSERT_EQ(f.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
+      ASSERT_EQ(f.exit(), fmi2OK) << f.log.all();
+    };
     // Inputs change every step: the wall pitches and bends (the Euler model's grid moves and
     // deforms, so the state holds a deformed mesh at three time levels).
     auto drive = [&](Fmu& f, int s) {
@@ -96,44 +97,12 @@ TEST(AeroFmu, StateRoundTripIsBitwise) {
       ASSERT_EQ(f.setReal(vr::eta_1, 0.01 * std::sin(0.3 * s)), fmi2OK);
       ASSERT_EQ(f.setReal(vr::eta_dot_2, 0.5 * std::cos(0.2 * s)), fmi2OK);
     };
-    const double h = 1e-3;
-    for (int s = 0; s < 3; ++s) {
-      drive(a, s);
-      ASSERT_EQ(a.step(s * h, h), fmi2OK) << a.log.all();
-    }
-    fmi2FMUstate state = nullptr;
-    ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
-    size_t size = 0;
-    ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
-    std::vector<char> bytes(size);
-    ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
-    auto run = [&](Fmu& f) {
-      std::vector<std::vector<double>> out;
-      for (int s = 3; s < 6; ++s) {
-        drive(f, s);
-        EXPECT_EQ(f.step(s * h, h), fmi2OK) << f.log.all();
-        out.push_back(f.outputs());
-      }
-      return out;
-    };
-    const auto first = run(a);
+    std::vector<std::vector<double>> after;
+    fftest::expectStateRoundTripIsBitwise(configure, drive, 1e-3, 3, model, &after);
+    ASSERT_FALSE(after.empty());
     if (std::string(model) == "euler") {
-      EXPECT_NE(first.back().back(), 1.0) << "min_cell_quality: the grid deforms";
+      EXPECT_NE(after.back().back(), 1.0) << "min_cell_quality: the grid deforms";
     }
-    ASSERT_EQ(fmi2SetFMUstate(a.c, state), fmi2OK);
-    EXPECT_EQ(run(a), first) << model << ": restore in the same instance";
-    // A fresh instance with the same parameters, state deserialized into it.
-    Fmu b;
-    ASSERT_EQ(b.enter(), fmi2OK);
-    ASSERT_EQ(b.setString(vr::model, model), fmi2OK);
-    ASSERT_EQ(b.setInt(vr::numerics_steady_iterations, 50), fmi2OK);
-    ASSERT_EQ(b.exit(), fmi2OK);
-    fmi2FMUstate sb = nullptr;
-    ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &sb), fmi2OK);
-    ASSERT_EQ(fmi2SetFMUstate(b.c, sb), fmi2OK) << b.log.all();
-    EXPECT_EQ(run(b), first) << model << ": deserialized into another instance";
-    fmi2FreeFMUstate(a.c, &state);
-    fmi2FreeFMUstate(b.c, &sb);
   }
 }
 
