@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "fmi2/fmi2Functions.h"
 #include "fmi_test_log.hpp"
@@ -63,5 +64,18 @@ class Instance {
  private:
   fmi2CallbackFunctions cb_;
 };
+
+/// The bytes of a saved FMU state (fmi2SerializedFMUstateSize, then fmi2SerializeFMUstate);
+/// empty, with a test failure, if either call fails.
+inline std::vector<char> serializeState(fmi2Component c, fmi2FMUstate state) {
+  size_t size = 0;
+  EXPECT_EQ(fmi2SerializedFMUstateSize(c, state, &size), fmi2OK);
+  std::vector<char> bytes(size);
+  if (size == 0 || fmi2SerializeFMUstate(c, state, bytes.data(), size) != fmi2OK) {
+    ADD_FAILURE() << "fmi2SerializeFMUstate failed (" << size << " bytes)";
+    return {};
+  }
+  return bytes;
+}
 
 }  // namespace flexflight::test

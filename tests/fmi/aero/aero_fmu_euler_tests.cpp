@@ -29,10 +29,10 @@ namespace ae = flexflight::aero;
 namespace {
 
 using fftest::Fmu;
+using fftest::kDeg;
+using fftest::kFlapMesh;
 using fftest::kRes;
 using fftest::rigidModes;
-const std::string kFlapMesh = FLEXFLIGHT_AERO_FLAP_MESH;  // plate_wing.geo -setnumber flap 1
-constexpr double kDeg = M_PI / 180;
 
 // Euler on the flap wing: the rear half of the section is control surface 1, hinged at the
 // ridge x = 0.15 along the span (geometry frame).

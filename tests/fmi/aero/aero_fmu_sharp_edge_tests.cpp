@@ -25,10 +25,10 @@ namespace ae = flexflight::aero;
 namespace {
 
 using fftest::Fmu;
+using fftest::kDeg;
+using fftest::kFlapMesh;
 using fftest::kRes;
 using fftest::rigidModes;
-const std::string kFlapMesh = FLEXFLIGHT_AERO_FLAP_MESH;  // plate_wing.geo -setnumber flap 1
-constexpr double kDeg = M_PI / 180;
 constexpr double kSharp = 2 * kDeg;  // the 4 % diamond turns by 4.6 deg at its edges, the tip by 90
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {

@@ -22,6 +22,8 @@ namespace vr = flexflight::fmu::aero::vr;
 using flexflight::test::Log;
 using flexflight::test::logger;
 inline const std::string kRes = FLEXFLIGHT_AERO_RESOURCES;
+inline const std::string kFlapMesh = FLEXFLIGHT_AERO_FLAP_MESH;  // plate_wing.geo -setnumber flap 1
+constexpr double kDeg = M_PI / 180;
 
 class Fmu : public flexflight::test::Instance {
  public:
@@ -60,10 +62,8 @@ inline void expectStateRoundTripIsBitwise(const std::function<void(Fmu&)>& confi
   }
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
-  std::vector<char> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
+  const std::vector<char> bytes = flexflight::test::serializeState(a.c, state);
+  ASSERT_FALSE(bytes.empty());
   auto run = [&](Fmu& f) {
     std::vector<std::vector<double>> out;
     for (int s = steps; s < 2 * steps; ++s) {
@@ -79,7 +79,7 @@ inline void expectStateRoundTripIsBitwise(const std::function<void(Fmu&)>& confi
   Fmu b;
   configure(b);
   fmi2FMUstate sb = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &sb), fmi2OK);
+  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), bytes.size(), &sb), fmi2OK);
   ASSERT_EQ(fmi2SetFMUstate(b.c, sb), fmi2OK) << b.log.all();
   EXPECT_EQ(run(b), first) << what << ": deserialized into another instance";
   fmi2FreeFMUstate(a.c, &state);

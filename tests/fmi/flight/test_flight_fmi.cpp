@@ -15,6 +15,7 @@
 #include "flexflight/flight/flight_core.hpp"
 #include "flight_variables.hpp"
 #include "fmi2/fmi2Functions.h"
+#include "fmi_test_instance.hpp"
 #include "fmi_test_log.hpp"
 
 namespace vr = flexflight::fmu::flight::vr;
@@ -318,10 +319,8 @@ TEST_P(FlightFmuState, GetSetAndSerializeRoundTripsBitwise) {
   }
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(fmi2GetFMUstate(f.c, &state), fmi2OK);
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(f.c, state, &size), fmi2OK);
-  std::vector<fmi2Byte> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(f.c, state, bytes.data(), size), fmi2OK);
+  const std::vector<char> bytes = flexflight::test::serializeState(f.c, state);
+  ASSERT_FALSE(bytes.empty());
   const double t_saved = t;
   auto runFrom = [&](double t_start) {
     std::vector<std::vector<double>> out;
@@ -337,7 +336,7 @@ TEST_P(FlightFmuState, GetSetAndSerializeRoundTripsBitwise) {
   ASSERT_EQ(fmi2SetFMUstate(f.c, state), fmi2OK);
   const auto again = runFrom(t_saved);
   fmi2FMUstate restored = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(f.c, bytes.data(), size, &restored), fmi2OK);
+  ASSERT_EQ(fmi2DeSerializeFMUstate(f.c, bytes.data(), bytes.size(), &restored), fmi2OK);
   ASSERT_EQ(fmi2SetFMUstate(f.c, restored), fmi2OK);
   const auto third = runFrom(t_saved);
   for (std::size_t i = 0; i < first.size(); ++i) {
@@ -349,7 +348,7 @@ TEST_P(FlightFmuState, GetSetAndSerializeRoundTripsBitwise) {
   s.apply(g);
   ASSERT_EQ(g.enter(), fmi2OK);
   fmi2FMUstate into_g = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(g.c, bytes.data(), size, &into_g), fmi2OK);
+  ASSERT_EQ(fmi2DeSerializeFMUstate(g.c, bytes.data(), bytes.size(), &into_g), fmi2OK);
   ASSERT_EQ(fmi2SetFMUstate(g.c, into_g), fmi2OK);
   double tt = t_saved;
   for (int k = 10; k < 25; ++k, tt += h) {

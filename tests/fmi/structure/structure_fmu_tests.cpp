@@ -151,10 +151,8 @@ TEST(StructureFmu, StateRoundTripIsBitwise) {
   for (int s = 0; s < 10; ++s) ASSERT_EQ(a.step(s * 1e-3, 1e-3), fmi2OK);
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(fmi2GetFMUstate(a.c, &state), fmi2OK);
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(a.c, state, &size), fmi2OK);
-  std::vector<char> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(a.c, state, bytes.data(), size), fmi2OK);
+  const std::vector<char> bytes = flexflight::test::serializeState(a.c, state);
+  ASSERT_FALSE(bytes.empty());
   auto run = [](Fmu& f) {
     std::vector<std::vector<double>> out;
     for (int s = 10; s < 30; ++s) {
@@ -172,7 +170,7 @@ TEST(StructureFmu, StateRoundTripIsBitwise) {
   Fmu b;
   setup(b);
   fmi2FMUstate state2 = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), size, &state2), fmi2OK);
+  ASSERT_EQ(fmi2DeSerializeFMUstate(b.c, bytes.data(), bytes.size(), &state2), fmi2OK);
   ASSERT_EQ(fmi2SetFMUstate(b.c, state2), fmi2OK);
   EXPECT_EQ(run(b), first);
   fmi2FreeFMUstate(a.c, &state);
